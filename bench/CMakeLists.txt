@@ -1,0 +1,9 @@
+# One executable per bench_*.cpp; run them by hand (see README), never from CTest.
+file(GLOB HAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${HAN_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE han::eip712 han::validator han::registry benchmark::benchmark
+                                        PkgConfig::SECP256K1)
+  target_compile_definitions(${name} PRIVATE HAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,25 @@
+include(GoogleTest)
+set(HAN_REFERENCE_DIR ${HAN_SHARED_DIR}/reference)
+
+# han_add_gtest(NAME SOURCES... LIBS ... LABELS ...): one gtest executable, its cases registered with CTest.
+function(han_add_gtest name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HAN_REFERENCE_DIR="${HAN_REFERENCE_DIR}"
+                                             HAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  if(NOT T_LABELS)
+    set(T_LABELS fast)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+                                  ENVIRONMENT "HAN_G1_REFERENCE=${HAN_REFERENCE_DIR}/unitree_g1/g1.xml")
+endfunction()
+
+add_subdirectory(eip712)
+add_subdirectory(registry)
+add_subdirectory(validator)
+add_subdirectory(gateway)

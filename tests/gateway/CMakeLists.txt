@@ -1,0 +1,1 @@
+# Tests for gateway/ (see tests/CMakeLists.txt for han_add_gtest).
