@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   hanctl::register_log_commands(app);
   hanctl::register_motion_commands(app);
   hanctl::register_validate_commands(app);
+  hanctl::register_zoo_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,7 @@
+#include "commands.h"
+
+namespace hanctl {
+
+void register_zoo_commands(CLI::App& /*app*/) {}
+
+}  // namespace hanctl
