@@ -1,0 +1,49 @@
+// SPEC §5.4 bands: the gate's verdict from the two stages' numbers, with the reasons behind it.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "han/eip712/result.h"
+
+namespace han::validator {
+
+struct BandConfig {
+  double reject_min_tracked_s = 1.0;     ///< d below this: reject (spam)
+  double reject_max_skate_cm_s = 20.0;   ///< φ above this: reject (skate spam)
+  double reject_max_residual_mean_g = 0.25;  ///< stage-1 residual mean above this: reject
+  double reject_max_residual_peak_g = 1.0;   ///< stage-1 residual peak above this: reject
+  double reduced_max_tracked_s = 2.0;    ///< failed with d below this: reduced, otherwise low
+  double b_max_mpjpe_mm = 80, b_max_skate_cm_s = 8;
+  double a_max_mpjpe_mm = 50, a_max_skate_cm_s = 5;
+  double ab_max_assist_g = -1;           ///< A and B also need assist mean ≤ this (negative: not required)
+  std::array<std::string, 6> names{"reject", "reduced", "low", "C", "B", "A"};
+  std::array<double, 6> multipliers{0.0, 0.1, 0.3, 0.5, 0.8, 1.0};
+};
+
+Result<BandConfig> band_config_from_json(const nlohmann::json& j, const std::string& field = "bands");
+nlohmann::json to_json(const BandConfig& c);
+
+struct BandInput {
+  bool survived = false;
+  double tracked_s = 0;
+  double mpjpe_mm = 0;
+  double foot_skate_cm_s = 0;   ///< φ on the reference (stage 1)
+  std::vector<std::string> kinematic_violations;  ///< stage-1 hard violations, one text each
+  double residual_g_mean = 0, residual_g_peak = 0;
+  double assist_g_mean = 0;
+};
+
+struct BandVerdict {
+  int band = 0;                 ///< 0 reject … 5 A
+  std::string name;
+  double multiplier = 0;
+  std::vector<std::string> reasons;  ///< why not a higher band (stable short codes with numbers)
+};
+
+BandVerdict assign_band(const BandInput& in, const BandConfig& c);
+
+}  // namespace han::validator

@@ -1,0 +1,98 @@
+// The physics gate (SPEC §5): stage 1 on the reference, stage 2 under the built-in tracker, bands.
+// Constructed once per (robot, config); `run` may be called from many threads at once and gives
+// bit-identical results for the same motion whatever the thread or the run.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "han/eip712/result.h"
+#include "han/validator/bands.h"
+#include "han/validator/motion.h"
+#include "han/validator/robot.h"
+#include "han/validator/stage2.h"
+#include "han/validator/tracker.h"
+#include "han/validator/validator_id.h"
+
+namespace han::validator {
+
+/// Everything that decides the gate's numbers (config/gate.json). Part of the validatorId.
+struct GateConfig {
+  TrackerConfig tracker;
+  FallCriterion fall;
+  BandConfig bands;
+  nlohmann::json stage1 = nlohmann::json::object();  ///< stage-1 thresholds, as stage1.h reads them
+};
+
+Result<GateConfig> gate_config_from_json(const nlohmann::json& j);
+/// Reads config/gate.json (or another file). Fails with `config_invalid` naming the field.
+Result<GateConfig> load_gate_config(const std::string& path);
+nlohmann::json to_json(const GateConfig& c);
+/// The default config file: HAN_CONFIG_DIR/gate.json.
+std::string default_gate_config_path();
+
+struct GateOptions {
+  std::optional<double> assist_budget;  ///< overrides tracker.assist_budget (0 = pure physics)
+  bool keep_series = true;              ///< keep the per-frame series (for --report)
+};
+
+/// Stage-1 numbers the verdict and the report use.
+struct Stage1Summary {
+  std::vector<std::string> kinematic_violations;
+  double residual_g_mean = 0, residual_g_peak = 0;
+  double foot_skate_cm_s = 0;              ///< φ
+  std::vector<double> peak_torque_ratio;   ///< implied by the contact-consistent inverse dynamics
+  std::vector<double> frame_residual_g;    ///< per motion frame
+  std::vector<std::array<std::uint8_t, 4>> frame_contacts;  ///< inferred reference contacts per frame
+};
+
+struct GateResult {
+  bool survived = false;
+  double tracked_s = 0, duration_s = 0;
+  double mpjpe_mm = 0, world_mpjpe_mm = 0, e_vel_mm = 0, e_acc_mm = 0;
+  double foot_skate_cm_s = 0, sim_foot_skate_cm_s = 0;
+  double residual_g_mean = 0, residual_g_peak = 0;
+  double assist_budget = 0, assist_g_mean = 0, assist_g_peak = 0;
+  int band = 0;
+  std::string band_name;
+  double multiplier = 0;
+  std::vector<std::string> reasons;
+  std::string fall_reason;
+  std::string episode_hash;   ///< 0x… keccak of the canonical bytes
+  std::string validator_id;   ///< 0x… for the budget actually used
+  double sim_seconds = 0;
+  double wall_seconds = 0;    ///< not a metric: excluded from metrics_json
+  Stage1Summary stage1;
+  Stage2Result stage2;
+};
+
+/// The `hanctl validate --json` object: every metric, plus wall_seconds.
+nlohmann::json to_json(const GateResult& r);
+/// The same without wall_seconds: identical bytes for identical inputs (the determinism contract).
+nlohmann::json metrics_json(const GateResult& r);
+
+class Gate {
+ public:
+  /// Copies the robot (its model is shared, read-only) and checks the config against it.
+  static Result<Gate> create(Robot robot, GateConfig config);
+
+  /// Runs both stages and the bands. Errors only for inputs the gate cannot run (joint count mismatch,
+  /// a MuJoCo error); a motion that fails is an ordinary GateResult.
+  Result<GateResult> run(const Motion& motion, const GateOptions& options = {}) const;
+
+  const Robot& robot() const { return robot_; }
+  const GateConfig& config() const { return config_; }
+  /// validatorId parts for `assist_budget` (the default budget when empty).
+  ValidatorIdParts validator_id(std::optional<double> assist_budget = std::nullopt) const;
+
+ private:
+  Gate(Robot robot, GateConfig config) : robot_(std::move(robot)), config_(std::move(config)) {}
+  Robot robot_;
+  GateConfig config_;
+};
+
+}  // namespace han::validator

@@ -1,0 +1,63 @@
+// Stage 2 of the gate (SPEC §5.1): forward simulation of the robot tracking the reference under a
+// TrackingController, the fall criterion, and the execution metrics.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "han/eip712/result.h"
+#include "han/validator/controller.h"
+#include "han/validator/robot.h"
+
+namespace han::validator {
+
+/// The fall criterion (SPEC §5.1); all deviations are world-frame, from the reference at the same time.
+struct FallCriterion {
+  double max_height_dev_m = 0.25;   ///< |root z − reference root z|
+  double max_orient_dev_rad = 1.0;  ///< angle of q_ref⁻¹·q
+  double max_horiz_dev_m = 0.5;     ///< horizontal root drift (a teleport therefore fails)
+};
+
+Result<FallCriterion> fall_criterion_from_json(const nlohmann::json& j, const std::string& field = "fall");
+nlohmann::json to_json(const FallCriterion& c);
+
+/// One row per evaluated frame (the motion's frame rate).
+struct Stage2Frame {
+  double t = 0;
+  double mpjpe_mm = 0;         ///< root-relative, mean over tracked bodies
+  double world_mpjpe_mm = 0;
+  double root_height_m = 0, ref_root_height_m = 0;
+  double height_dev_m = 0, orient_dev_rad = 0, horiz_dev_m = 0;
+  std::array<std::uint8_t, 2> sim_contact{};   ///< left, right foot touching the floor in simulation
+  double assist_force_g = 0;   ///< ‖assist force‖ / (m·g) at this frame
+  double assist_torque_g = 0;  ///< ‖assist torque‖ / (m·g·arm)
+  double max_torque_ratio = 0; ///< max over joints of |τ| / limit
+};
+
+struct Stage2Result {
+  bool survived = false;
+  double tracked_s = 0;             ///< d: time until the fall (or the whole duration)
+  double duration_s = 0;
+  std::string fall_reason;          ///< empty when survived: height, orientation, drift, unstable:<warning>
+  double mpjpe_mm = 0;              ///< μ, over tracked frames
+  double world_mpjpe_mm = 0;
+  double e_vel_mm = 0;              ///< mm/frame
+  double e_acc_mm = 0;              ///< mm/frame²
+  double sim_foot_skate_cm_s = 0;   ///< simulated feet, during reference static contact
+  std::vector<double> peak_torque_ratio;  ///< per profile joint
+  double assist_g_mean = 0, assist_g_peak = 0;  ///< fraction of m·g, over simulated steps
+  double sim_seconds = 0;
+  std::vector<Stage2Frame> frames;
+  std::vector<std::vector<double>> frame_torques;  ///< per frame, per profile joint (N·m)
+};
+
+/// Simulates from the reference's first state (positions and velocities) at the model timestep
+/// (= ref.dt), stopping at the fall criterion or at the reference's end. `fps` is the evaluation rate
+/// of the metrics (the motion's frame rate). Numerical instability (d->warning) is a failure, not an
+/// error; a MuJoCo error becomes Error{"simulation_failed"}.
+Result<Stage2Result> run_stage2(const Robot& robot, const mjModel* m, const TrackingReference& ref,
+                                TrackingController& controller, const FallCriterion& fall, double fps);
+
+}  // namespace han::validator
