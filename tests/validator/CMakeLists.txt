@@ -1,1 +1,2 @@
 # Tests for validator/ (see tests/CMakeLists.txt for han_add_gtest).
+han_add_gtest(test_robot_profile SOURCES test_robot_profile.cpp LIBS han::validator LABELS fast)

@@ -15,6 +15,15 @@ namespace han::validator {
 struct FootProfile {
   std::string body;                  ///< e.g. "left_ankle_roll_link"
   std::vector<std::string> sites;    ///< contact-point sites; the first half heel, the second half toe
+  double site_radius = 0;            ///< radius of the contact sphere at each site: sole clearance = site z − this
+};
+
+/// A standing pose the robot holds with a joint PD (feet flat, contact spheres touching the floor).
+/// Motion generators start from it.
+struct NominalPose {
+  std::array<double, 3> root_pos{};
+  std::array<double, 4> root_quat_wxyz{1, 0, 0, 0};
+  std::vector<double> joints;        ///< rad, profile joint order
 };
 
 /// Robot profile as data (robots/<name>/profile.json), so another MJCF can be configured.
@@ -26,6 +35,7 @@ struct RobotProfile {
   std::vector<double> torque_limits;      ///< N·m, same order as `joints`
   std::array<FootProfile, 2> feet;        ///< left, right
   std::vector<std::string> tracked_bodies;  ///< bodies whose positions MPJPE compares
+  NominalPose nominal_pose;               ///< "nominal_pose" in profile.json
 };
 
 /// A loaded robot: profile, model, and the index maps the gate needs. Immutable and thread-safe.
@@ -39,6 +49,9 @@ struct Robot {
   std::vector<int> tracked_body_ids;
   int root_body_id = -1;
   double total_mass = 0;
+  std::array<int, 2> foot_body_ids{-1, -1};            ///< left, right
+  std::array<std::vector<int>, 2> foot_site_ids;       ///< per foot, in the profile's site order
+  std::string mjcf_path;                               ///< resolved path of the loaded MJCF
 };
 
 /// Reads robots/<name>/profile.json under `robots_dir`, loads the MJCF, resolves every name.
@@ -47,5 +60,14 @@ Result<Robot> load_robot(const std::string& robots_dir, const std::string& name)
 
 /// Loads from an explicit profile file.
 Result<Robot> load_robot_profile(const std::string& profile_path);
+
+/// Parses a profile document without loading its MJCF (every field present and well-typed).
+/// `robot_profile_invalid` naming the field otherwise.
+Result<RobotProfile> parse_robot_profile(const std::string& json_text);
+
+/// Resolves every profile name against `model` and checks it (hinge joints, one torque motor per joint
+/// whose limits equal `torque_limits`, sites on their foot bodies, a free-floating root).
+/// `mjcf_bytes` is stored as `model_bytes`.
+Result<Robot> bind_robot(RobotProfile profile, ModelPtr model, Bytes mjcf_bytes);
 
 }  // namespace han::validator
