@@ -1,0 +1,34 @@
+// Non-negative least squares, Lawson & Hanson (1974, ch. 23): min ‖A x − b‖₂ subject to x ≥ 0.
+// Debian's Eigen 3.4 has no NNLS module and no C++ QP solver is packaged (SPEC §5.2).
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace han::validator {
+
+struct NnlsStatus {
+  bool converged = false;    ///< KKT conditions met within tolerance before the iteration cap
+  int iterations = 0;        ///< outer (active-set) iterations
+  double residual_norm = 0;  ///< ‖A x − b‖₂ at return
+};
+
+/// A reusable solver: its workspace grows to the largest problem seen and is then reused, so repeated
+/// solves of the same size do not allocate. Not shared between threads; deterministic.
+class NnlsSolver {
+ public:
+  /// Solves into `x` (resized to A.cols()). `max_iterations` ≤ 0 means 3·A.cols(). `tolerance` is the
+  /// dual-feasibility threshold relative to ‖Aᵀ b‖∞ (and absolute when that is 0).
+  NnlsStatus solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                   int max_iterations = 0, double tolerance = 1e-10);
+
+ private:
+  Eigen::VectorXd w_, z_, s_, r_;
+  Eigen::MatrixXd ap_;
+  Eigen::VectorXi passive_;  // 1 when the variable is in the passive (free) set
+  Eigen::VectorXi pidx_;
+};
+
+/// Convenience: a fresh solver.
+Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, NnlsStatus* status = nullptr);
+
+}  // namespace han::validator

@@ -1,0 +1,89 @@
+// Stage 1 of the physics gate (SPEC §5.1): the dynamic consistency of the reference itself, no
+// controller. Hard kinematic checks, contacts inferred from the reference, contact-consistent inverse
+// dynamics per frame (residual base wrench, implied joint torques), and foot skate φ.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "han/validator/contact_dynamics.h"
+#include "han/validator/contacts.h"
+#include "han/validator/motion.h"
+#include "han/validator/robot.h"
+
+namespace han::validator {
+
+/// Thresholds, with the defaults the gate uses unless config/ says otherwise. Speeds and accelerations
+/// of the kinematic checks are finite differences of the raw frames (forward for speed, central second
+/// difference for acceleration), so a one-frame teleport shows at any fps.
+struct Stage1Config {
+  // Hard kinematic checks.
+  double joint_limit_tolerance_rad = 0.02;   ///< beyond the MJCF range by more than this: violation
+  double max_joint_speed_rad_s = 30.0;       ///< G1 motors top out near 20–30 rad/s
+  double max_joint_acc_rad_s2 = 1500.0;      ///< mocap noise at 30 fps stays far below
+  double max_root_speed_m_s = 6.0;           ///< faster than a G1 can run; a 0.5 m one-frame jump at 30 fps is 15
+  double max_root_acc_m_s2 = 60.0;           ///< ~6 g; the same teleport is 450 m/s² at 30 fps
+  double max_root_angular_speed_rad_s = 25.0;
+  double floor_penetration_tolerance_m = 0.05;  ///< retargeted feet dip 1–4 cm (SPEC §5.1)
+  double max_root_tilt_deg = 120.0;          ///< root z-axis further than this from world up: upside-down
+                                             ///< (lying on the floor, 90°, stays allowed)
+  // Contacts inferred when the motion has no flags: a group (heel/toe of a foot) is in contact when its
+  // lowest sole is below contact_height_on_m and its horizontal speed below contact_speed_on_m_s; it
+  // leaves contact above contact_height_off_m or contact_speed_off_m_s (hysteresis).
+  double contact_height_on_m = 0.035;
+  double contact_height_off_m = 0.05;
+  double contact_speed_on_m_s = 0.8;
+  double contact_speed_off_m_s = 1.2;
+  // Foot skate φ: frames of static contact are those where the group is in contact by the flags, or by
+  // height alone (same hysteresis, speed ignored — a planted foot that slides must count).
+  // Inverse dynamics.
+  ContactDynamicsConfig dynamics;
+  double id_rate_hz = 0;                     ///< 0: the motion's own frames; else resampled at this rate
+  int max_violations_listed = 32;            ///< reasons kept (the count is always exact)
+};
+
+/// One hard kinematic violation: `code` is stable, `frame` the first frame it occurred in (0-based).
+struct KinematicViolation {
+  std::string code;    ///< joint_limit, joint_speed, joint_acc, root_speed, root_acc, root_angular_speed,
+                       ///< floor_penetration, upside_down, non_finite
+  int frame = 0;
+  int count = 1;       ///< frames with this code (and joint, where there is one)
+  std::string detail;  ///< e.g. "left_knee_joint 3.05 rad > max 2.8798 + 0.02"
+  std::string reason() const;  ///< "joint_limit at frame 12: left_knee_joint …"
+};
+
+/// Per-frame series (one entry per inverse-dynamics sample) for reports.
+struct Stage1Series {
+  std::vector<double> time_s;
+  std::vector<double> root_height_m;
+  std::vector<std::array<std::uint8_t, kContactGroups>> contacts;  ///< groups used by the dynamics
+  std::vector<double> residual_g;       ///< ‖residual force‖ / (m·g)
+  std::vector<double> residual_torque_nm;
+  std::vector<double> joint_torque;     ///< samples × joints, row-major, N·m
+};
+
+struct Stage1Result {
+  bool kinematic_ok = true;
+  std::vector<KinematicViolation> violations;  ///< first occurrence per code (and joint)
+  std::vector<std::string> reasons;            ///< violations[i].reason(), same order
+  double residual_g_mean = 0;        ///< mean over samples of ‖residual force‖ / (m·g)
+  double residual_g_peak = 0;
+  double residual_torque_nm_mean = 0;
+  double residual_torque_nm_peak = 0;
+  std::vector<double> peak_torque_ratio;  ///< per joint: max |τ| / limit
+  double peak_torque_ratio_max = 0;
+  int peak_torque_joint = -1;
+  double foot_skate_cm_s = 0;        ///< φ: mean horizontal sole speed over static-contact group-frames
+  double contact_fraction = 0;       ///< fraction of samples with at least one group in contact
+  bool contacts_from_flags = false;
+  Stage1Series series;
+};
+
+/// Runs stage 1. `motion` must be valid (a reader or validate_motion built it) with the robot's joint
+/// count. Fails with `stage1_joint_count` or `robot_profile_invalid` (no usable foot sites); a motion
+/// that breaks the checks is a Stage1Result with violations, not an error.
+Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const Stage1Config& config = {});
+
+}  // namespace han::validator
