@@ -1,2 +1,4 @@
 # Tests for validator/ (see tests/CMakeLists.txt for han_add_gtest).
 han_add_gtest(test_robot_profile SOURCES test_robot_profile.cpp LIBS han::validator LABELS fast)
+han_add_gtest(test_robot_fidelity SOURCES test_robot_fidelity.cpp LIBS han::validator LABELS fast)
+han_add_gtest(test_robot_stand SOURCES test_robot_stand.cpp LIBS han::validator LABELS fast)
