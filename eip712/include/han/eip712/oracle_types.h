@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -32,7 +34,8 @@ struct PhysicsMetrics {
   std::uint16_t residual_bps = 0;
   std::uint16_t assist_bps = 0;
 
-  /// From gate outputs, with SPEC §3 rounding (half away from zero; bps capped at 65535):
+  /// From gate outputs, with SPEC §3 rounding (half away from zero; every value clamped into its type, so
+  /// bps cap at 65535 and negatives or NaN give 0):
   /// trackedMs = round(d·1000), mpjpe = round(μ_mm·1000), footSkate = round(φ_cm/s·10000),
   /// residualBps = round(10000·residual_fraction_of_mg), assistBps = round(10000·assist_fraction_of_mg).
   static PhysicsMetrics from_gate(bool survived, double tracked_s, double mpjpe_mm, double foot_skate_cm_s,
@@ -81,8 +84,10 @@ std::uint16_t quality_bps(double q);
 /// Rounds half away from zero (SPEC §3).
 double round_half_away(double x);
 
-// Conversions. to_typed_data builds a full eth_signTypedData_v4 document; from_typed_data accepts one,
-// checks primaryType, types and domain strictly, and fails naming the field.
+// Conversions. to_typed_data builds a full eth_signTypedData_v4 document (uint64 values as numbers when
+// ≤ 2^53−1, else decimal strings); from_typed_data accepts one, checks primaryType (`invalid_typed_data`),
+// types (`invalid_type`: exactly the SPEC §3 definitions, EIP712Domain included), every value strictly (the
+// codes of typed_data.h) and the domain (`domain_mismatch`), and fails naming the field.
 nlohmann::json to_typed_data(const MotionAttestation& a, const Domain& d);
 nlohmann::json to_typed_data(const EpisodeSubmission& s, const Domain& d);
 nlohmann::json to_typed_data(const DeviceBinding& b, const Domain& d);
@@ -92,6 +97,17 @@ Result<MotionAttestation> motion_attestation_from_typed_data(const nlohmann::jso
 Result<EpisodeSubmission> episode_submission_from_typed_data(const nlohmann::json& doc, const Domain& expected);
 Result<DeviceBinding> device_binding_from_typed_data(const nlohmann::json& doc, const Domain& expected);
 Result<LogCheckpoint> log_checkpoint_from_typed_data(const nlohmann::json& doc, const Domain& expected);
+
+/// The domain as eth_signTypedData_v4 JSON (chainId a number when ≤ 2^53−1, else a decimal string).
+nlohmann::json domain_json(const Domain& d);
+/// hashStruct(EIP712Domain, d).
+Bytes32 domain_separator(const Domain& d);
+
+/// hashStruct(type, value), computed directly (no JSON); equal to the generic encoder's.
+Bytes32 struct_hash(const MotionAttestation& a);
+Bytes32 struct_hash(const EpisodeSubmission& s);
+Bytes32 struct_hash(const DeviceBinding& b);
+Bytes32 struct_hash(const LogCheckpoint& c);
 
 /// EIP-712 digests (keccak256(0x1901 ‖ domainSeparator ‖ hashStruct(message))).
 Bytes32 digest(const MotionAttestation& a, const Domain& d);
