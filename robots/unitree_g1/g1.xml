@@ -20,24 +20,24 @@
     <body name="pelvis" pos="0 0 0.793">
       <inertial pos="0 0 -0.07605" quat="1 0 -0.000399148 0" mass="3.813" diaginertia="0.010549 0.0093089 0.0079184" />
       <freejoint name="floating_base_joint" />
-      <geom class="body_collision" type="capsule" fromto="0 -0.06 -0.075 0 0.06 -0.075" size="0.07" />
+      <geom class="body_collision" type="box" pos="0.001 0 -0.09" size="0.06 0.068 0.062" />
       <site name="imu_in_pelvis" pos="0.04525 0 -0.08339" />
       <body name="left_hip_pitch_link" pos="0 0.064452 -0.1027">
         <inertial pos="0.002741 0.047791 -0.02606" quat="0.954862 0.293964 0.0302556 0.030122" mass="1.35" diaginertia="0.00181517 0.00153422 0.00116212" />
         <joint name="left_hip_pitch_joint" axis="0 1 0" range="-2.5307 2.8798" />
-        <geom class="body_collision" type="sphere" pos="0 0.045 -0.02" size="0.04" />
+        <geom class="body_collision" type="capsule" fromto="0 0.02 -0.02 0 0.08 -0.02" size="0.045" />
         <body name="left_hip_roll_link" pos="0 0.052 -0.030465" quat="0.996179 0 -0.0873386 0">
           <inertial pos="0.029812 -0.001045 -0.087934" quat="0.977808 -1.97119e-05 0.205576 -0.0403793" mass="1.52" diaginertia="0.00254986 0.00241169 0.00148755" />
           <joint name="left_hip_roll_joint" axis="1 0 0" range="-0.5236 2.9671" />
-          <geom class="body_collision" type="capsule" fromto="0.01 0 -0.04 0.025 0 -0.11" size="0.045" />
+          <geom class="body_collision" type="capsule" fromto="0.03 0 0 0.03 0 -0.08" size="0.05" />
           <body name="left_hip_yaw_link" pos="0.025001 0 -0.12412">
             <inertial pos="-0.057709 -0.010981 -0.15078" quat="0.600598 0.15832 0.223482 0.751181" mass="1.702" diaginertia="0.00776166 0.00717575 0.00160139" />
             <joint name="left_hip_yaw_joint" axis="0 0 1" range="-2.7576 2.7576" />
-            <geom class="body_collision" type="capsule" fromto="-0.01 0 -0.03 -0.07 0 -0.16" size="0.055" />
+            <geom class="body_collision" type="capsule" fromto="0 0 -0.04 -0.075 0 -0.17" size="0.05" />
             <body name="left_knee_link" pos="-0.078273 0.0021489 -0.17734" quat="0.996179 0 0.0873386 0">
               <inertial pos="0.005457 0.003964 -0.12074" quat="0.923418 -0.0327699 0.0158246 0.382067" mass="1.932" diaginertia="0.0113804 0.0112778 0.00146458" />
               <joint name="left_knee_joint" axis="0 1 0" range="-0.087267 2.8798" />
-              <geom class="body_collision" type="capsule" fromto="0 0 -0.04 0 0 -0.24" size="0.04" />
+              <geom class="body_collision" type="capsule" fromto="0.012 0 0 0.012 0 -0.24" size="0.045" />
               <body name="left_ankle_pitch_link" pos="0 -9.4445e-05 -0.30001">
                 <inertial pos="-0.007269 0 0.011137" quat="0.603053 0.369225 0.369225 0.603053" mass="0.074" diaginertia="1.89e-05 1.40805e-05 6.9195e-06" />
                 <joint name="left_ankle_pitch_joint" axis="0 1 0" range="-0.87267 0.5236" />
@@ -62,19 +62,19 @@
       <body name="right_hip_pitch_link" pos="0 -0.064452 -0.1027">
         <inertial pos="0.002741 -0.047791 -0.02606" quat="0.954862 -0.293964 0.0302556 -0.030122" mass="1.35" diaginertia="0.00181517 0.00153422 0.00116212" />
         <joint name="right_hip_pitch_joint" axis="0 1 0" range="-2.5307 2.8798" />
-        <geom class="body_collision" type="sphere" pos="0 -0.045 -0.02" size="0.04" />
+        <geom class="body_collision" type="capsule" fromto="0 -0.02 -0.02 0 -0.08 -0.02" size="0.045" />
         <body name="right_hip_roll_link" pos="0 -0.052 -0.030465" quat="0.996179 0 -0.0873386 0">
           <inertial pos="0.029812 0.001045 -0.087934" quat="0.977808 1.97119e-05 0.205576 0.0403793" mass="1.52" diaginertia="0.00254986 0.00241169 0.00148755" />
           <joint name="right_hip_roll_joint" axis="1 0 0" range="-2.9671 0.5236" />
-          <geom class="body_collision" type="capsule" fromto="0.01 0 -0.04 0.025 0 -0.11" size="0.045" />
+          <geom class="body_collision" type="capsule" fromto="0.03 0 0 0.03 0 -0.08" size="0.05" />
           <body name="right_hip_yaw_link" pos="0.025001 0 -0.12412">
             <inertial pos="-0.057709 0.010981 -0.15078" quat="0.751181 0.223482 0.15832 0.600598" mass="1.702" diaginertia="0.00776166 0.00717575 0.00160139" />
             <joint name="right_hip_yaw_joint" axis="0 0 1" range="-2.7576 2.7576" />
-            <geom class="body_collision" type="capsule" fromto="-0.01 0 -0.03 -0.07 0 -0.16" size="0.055" />
+            <geom class="body_collision" type="capsule" fromto="0 0 -0.04 -0.075 0 -0.17" size="0.05" />
             <body name="right_knee_link" pos="-0.078273 -0.0021489 -0.17734" quat="0.996179 0 0.0873386 0">
               <inertial pos="0.005457 -0.003964 -0.12074" quat="0.923439 0.0345276 0.0116333 -0.382012" mass="1.932" diaginertia="0.011374 0.0112843 0.00146452" />
               <joint name="right_knee_joint" axis="0 1 0" range="-0.087267 2.8798" />
-              <geom class="body_collision" type="capsule" fromto="0 0 -0.04 0 0 -0.24" size="0.04" />
+              <geom class="body_collision" type="capsule" fromto="0.012 0 0 0.012 0 -0.24" size="0.045" />
               <body name="right_ankle_pitch_link" pos="0 9.4445e-05 -0.30001">
                 <inertial pos="-0.007269 0 0.011137" quat="0.603053 0.369225 0.369225 0.603053" mass="0.074" diaginertia="1.89e-05 1.40805e-05 6.9195e-06" />
                 <joint name="right_ankle_pitch_joint" axis="0 1 0" range="-0.87267 0.5236" />
@@ -105,10 +105,10 @@
           <body name="torso_link">
             <inertial pos="0.00203158 0.000339683 0.184568" quat="0.999803 -6.03319e-05 0.0198256 0.00131986" mass="7.818" diaginertia="0.121847 0.109825 0.0273735" />
             <joint name="waist_pitch_joint" axis="0 1 0" range="-0.52 0.52" />
-            <geom class="body_collision" type="box" pos="0 0 0.16" size="0.06 0.1 0.1" />
-            <geom class="body_collision" type="sphere" pos="0.005 0 0.43" size="0.075" />
+            <geom class="body_collision" type="box" pos="0.008 0 0.15" size="0.075 0.105 0.155" />
+            <geom class="body_collision" type="capsule" fromto="0.008 0 0.34 0.008 0 0.42" size="0.07" />
             <site name="imu_in_torso" pos="-0.03959 -0.00224 0.14792" />
-            <site name="head" pos="0.005 0 0.43" />
+            <site name="head" pos="0.008 0 0.38" />
             <body name="left_shoulder_pitch_link" pos="0.0039563 0.10022 0.24778" quat="0.990264 0.139201 1.38722e-05 -9.86868e-05">
               <inertial pos="0 0.035892 -0.011628" quat="0.654152 0.0130458 -0.326267 0.68225" mass="0.718" diaginertia="0.000465864 0.000432842 0.000406394" />
               <joint name="left_shoulder_pitch_joint" axis="0 1 0" range="-3.0892 2.6704" />
@@ -120,23 +120,23 @@
                 <body name="left_shoulder_yaw_link" pos="0 0.00624 -0.1032">
                   <inertial pos="0.010773 -0.002949 -0.072009" quat="0.716879 -0.0964829 -0.0679942 0.687134" mass="0.734" diaginertia="0.00106187 0.00103217 0.000400661" />
                   <joint name="left_shoulder_yaw_joint" axis="0 0 1" range="-2.618 2.618" />
-                  <geom class="body_collision" type="capsule" fromto="0 0 -0.01 0.0158 0 -0.08" size="0.032" />
+                  <geom class="body_collision" type="capsule" fromto="0.008 0 0 0.008 0 -0.08" size="0.038" />
                   <body name="left_elbow_link" pos="0.015783 0 -0.080518">
                     <inertial pos="0.064956 0.004454 -0.010062" quat="0.541765 0.636132 0.388821 0.388129" mass="0.6" diaginertia="0.000443035 0.000421612 0.000259353" />
                     <joint name="left_elbow_joint" axis="0 1 0" range="-1.0472 2.0944" />
-                    <geom class="body_collision" type="capsule" fromto="0.01 0 0 0.09 0.002 -0.01" size="0.03" />
+                    <geom class="body_collision" type="capsule" fromto="0 0 -0.005 0.07 0 -0.005" size="0.035" />
                     <body name="left_wrist_roll_link" pos="0.1 0.00188791 -0.01">
                       <inertial pos="0.0171394 0.000537591 4.8864e-07" quat="0.575338 0.411667 -0.574906 0.411094" mass="0.085445" diaginertia="5.48211e-05 4.96646e-05 3.57798e-05" />
                       <joint name="left_wrist_roll_joint" axis="1 0 0" range="-1.97222 1.97222" />
-                      <geom class="body_collision" type="capsule" fromto="0 0 0 0.035 0 0" size="0.028" />
+                      <geom class="body_collision" type="capsule" fromto="0.02 0 0 0.035 0 0" size="0.03" />
                       <body name="left_wrist_pitch_link" pos="0.038 0 0">
                         <inertial pos="0.0229999 -0.00111685 -0.00111658" quat="0.249998 0.661363 0.293036 0.643608" mass="0.48405" diaginertia="0.000430353 0.000429873 0.000164648" />
                         <joint name="left_wrist_pitch_joint" axis="0 1 0" range="-1.61443 1.61443" />
-                        <geom class="body_collision" type="capsule" fromto="0.005 0 0 0.04 0 0" size="0.03" />
+                        <geom class="body_collision" type="capsule" fromto="0 0 0 0.047 0 0" size="0.028" />
                         <body name="left_wrist_yaw_link" pos="0.046 0 0">
                           <inertial pos="0.0708244 0.000191745 0.00161742" quat="0.510571 0.526295 0.468078 0.493188" mass="0.254576" diaginertia="0.000646113 0.000559993 0.000147566" />
                           <joint name="left_wrist_yaw_joint" axis="0 0 1" range="-1.61443 1.61443" />
-                          <geom class="body_collision" type="capsule" fromto="0.02 0 0 0.12 0 0" size="0.028" />
+                          <geom class="body_collision" type="capsule" fromto="0.01 0 0 0.12 0 0" size="0.03" />
                           <site name="left_palm" pos="0.08 0 0" />
                         </body>
                       </body>
@@ -156,23 +156,23 @@
                 <body name="right_shoulder_yaw_link" pos="0 -0.00624 -0.1032">
                   <inertial pos="0.010773 0.002949 -0.072009" quat="0.687134 -0.0679942 -0.0964829 0.716879" mass="0.734" diaginertia="0.00106187 0.00103217 0.000400661" />
                   <joint name="right_shoulder_yaw_joint" axis="0 0 1" range="-2.618 2.618" />
-                  <geom class="body_collision" type="capsule" fromto="0 0 -0.01 0.0158 0 -0.08" size="0.032" />
+                  <geom class="body_collision" type="capsule" fromto="0.008 0 0 0.008 0 -0.08" size="0.038" />
                   <body name="right_elbow_link" pos="0.015783 0 -0.080518">
                     <inertial pos="0.064956 -0.004454 -0.010062" quat="0.388129 0.388821 0.636132 0.541765" mass="0.6" diaginertia="0.000443035 0.000421612 0.000259353" />
                     <joint name="right_elbow_joint" axis="0 1 0" range="-1.0472 2.0944" />
-                    <geom class="body_collision" type="capsule" fromto="0.01 0 0 0.09 -0.002 -0.01" size="0.03" />
+                    <geom class="body_collision" type="capsule" fromto="0 0 -0.005 0.07 0 -0.005" size="0.035" />
                     <body name="right_wrist_roll_link" pos="0.1 -0.00188791 -0.01">
                       <inertial pos="0.0171394 -0.000537591 4.8864e-07" quat="0.411667 0.575338 -0.411094 0.574906" mass="0.085445" diaginertia="5.48211e-05 4.96646e-05 3.57798e-05" />
                       <joint name="right_wrist_roll_joint" axis="1 0 0" range="-1.97222 1.97222" />
-                      <geom class="body_collision" type="capsule" fromto="0 0 0 0.035 0 0" size="0.028" />
+                      <geom class="body_collision" type="capsule" fromto="0.02 0 0 0.035 0 0" size="0.03" />
                       <body name="right_wrist_pitch_link" pos="0.038 0 0">
                         <inertial pos="0.0229999 0.00111685 -0.00111658" quat="0.643608 0.293036 0.661363 0.249998" mass="0.48405" diaginertia="0.000430353 0.000429873 0.000164648" />
                         <joint name="right_wrist_pitch_joint" axis="0 1 0" range="-1.61443 1.61443" />
-                        <geom class="body_collision" type="capsule" fromto="0.005 0 0 0.04 0 0" size="0.03" />
+                        <geom class="body_collision" type="capsule" fromto="0 0 0 0.047 0 0" size="0.028" />
                         <body name="right_wrist_yaw_link" pos="0.046 0 0">
                           <inertial pos="0.0708244 -0.000191745 0.00161742" quat="0.493188 0.468078 0.526295 0.510571" mass="0.254576" diaginertia="0.000646113 0.000559993 0.000147566" />
                           <joint name="right_wrist_yaw_joint" axis="0 0 1" range="-1.61443 1.61443" />
-                          <geom class="body_collision" type="capsule" fromto="0.02 0 0 0.12 0 0" size="0.028" />
+                          <geom class="body_collision" type="capsule" fromto="0.01 0 0 0.12 0 0" size="0.03" />
                           <site name="right_palm" pos="0.08 0 0" />
                         </body>
                       </body>

@@ -19,24 +19,24 @@ TORQUE_LIMITS = {
     "wrist_roll": 25, "wrist_pitch": 5, "wrist_yaw": 5,
 }
 
-# Primitive collision shapes per link, in the link frame, for the right ("R") side; the left side mirrors
-# y. Sizes approximate the link meshes' extents (fromto = segment between joint centres, radius ~ half
-# the link's width). They only touch the floor (see <default class="body_collision">).
+# Primitive collision shapes per link, in the link frame, for the right side; the left side mirrors y.
+# Sized to the published collision meshes' bounding boxes in the link frame (measured once; the shoulder
+# cylinders are the published model's own primitives). They only touch the floor (class body_collision).
 SHAPES = {
-    "pelvis": [("capsule", "fromto", "0 -0.06 -0.075 0 0.06 -0.075", "0.07")],
-    "hip_pitch_link": [("sphere", "pos", "0 -0.045 -0.02", "0.04")],
-    "hip_roll_link": [("capsule", "fromto", "0.01 0 -0.04 0.025 0 -0.11", "0.045")],
-    "hip_yaw_link": [("capsule", "fromto", "-0.01 0 -0.03 -0.07 0 -0.16", "0.055")],
-    "knee_link": [("capsule", "fromto", "0 0 -0.04 0 0 -0.24", "0.04")],
-    "torso_link": [("box", "pos", "0 0 0.16", "0.06 0.1 0.1"),
-                   ("sphere", "pos", "0.005 0 0.43", "0.075")],
+    "pelvis": [("box", "pos", "0.001 0 -0.09", "0.06 0.068 0.062")],
+    "hip_pitch_link": [("capsule", "fromto", "0 -0.02 -0.02 0 -0.08 -0.02", "0.045")],
+    "hip_roll_link": [("capsule", "fromto", "0.03 0 0 0.03 0 -0.08", "0.05")],
+    "hip_yaw_link": [("capsule", "fromto", "0 0 -0.04 -0.075 0 -0.17", "0.05")],
+    "knee_link": [("capsule", "fromto", "0.012 0 0 0.012 0 -0.24", "0.045")],
+    "torso_link": [("box", "pos", "0.008 0 0.15", "0.075 0.105 0.155"),            # chest
+                   ("capsule", "fromto", "0.008 0 0.34 0.008 0 0.42", "0.07")],     # head
     "shoulder_pitch_link": [("cylinder", "pos", "0 -0.04 -0.01", "0.03 0.025", "0.707107 0 0.707107 0")],
     "shoulder_roll_link": [("cylinder", "pos", "-0.004 -0.006 -0.053", "0.03 0.015")],
-    "shoulder_yaw_link": [("capsule", "fromto", "0 0 -0.01 0.0158 0 -0.08", "0.032")],
-    "elbow_link": [("capsule", "fromto", "0.01 0 0 0.09 -0.002 -0.01", "0.03")],
-    "wrist_roll_link": [("capsule", "fromto", "0 0 0 0.035 0 0", "0.028")],
-    "wrist_pitch_link": [("capsule", "fromto", "0.005 0 0 0.04 0 0", "0.03")],
-    "wrist_yaw_link": [("capsule", "fromto", "0.02 0 0 0.12 0 0", "0.028")],
+    "shoulder_yaw_link": [("capsule", "fromto", "0.008 0 0 0.008 0 -0.08", "0.038")],
+    "elbow_link": [("capsule", "fromto", "0 0 -0.005 0.07 0 -0.005", "0.035")],
+    "wrist_roll_link": [("capsule", "fromto", "0.02 0 0 0.035 0 0", "0.03")],
+    "wrist_pitch_link": [("capsule", "fromto", "0 0 0 0.047 0 0", "0.028")],
+    "wrist_yaw_link": [("capsule", "fromto", "0.01 0 0 0.12 0 0", "0.03")],  # wrist and rubber hand
 }
 
 # The four contact spheres of each foot: as in the published model (radius 5 mm, friction 0.6), listed
@@ -48,7 +48,7 @@ FOOT_SPHERES = [("heel_in", "-0.05 -0.025 -0.03"), ("heel_out", "-0.05 0.025 -0.
 # Extra sites (link frame): IMUs as in the published model, a palm point for tracking hands, a head top.
 SITES = {
     "pelvis": [("imu_in_pelvis", "0.04525 0 -0.08339")],
-    "torso_link": [("imu_in_torso", "-0.03959 -0.00224 0.14792"), ("head", "0.005 0 0.43")],
+    "torso_link": [("imu_in_torso", "-0.03959 -0.00224 0.14792"), ("head", "0.008 0 0.38")],
     "wrist_yaw_link": [("{side}_palm", "0.08 0 0")],
 }
 

@@ -86,3 +86,25 @@ TEST(RobotStand, JointPdHoldsTheNominalPoseForTwoSeconds) {
   EXPECT_GT(lowest_sole(robot, d.get()), -0.005);  // sinks no more than the sphere radius
   for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(d->warning[w].number, 0) << "MuJoCo warning " << w;
 }
+
+// Unpowered, it collapses onto its link geoms (they collide with the floor) and settles without warnings.
+TEST(RobotStand, LimpRobotComesToRestOnItsLinks) {
+  const hv::Robot robot = load_g1();
+  const mjModel* m = robot.model.get();
+  hv::DataPtr d = hv::make_data(m);
+  set_nominal(robot, d.get());
+  for (int t = 0; t < static_cast<int>(std::lround(4.0 / m->opt.timestep)); ++t) mj_step(m, d.get());
+  bool link_contact = false;
+  for (int c = 0; c < d->ncon; ++c) {
+    for (int g : {d->contact[c].geom1, d->contact[c].geom2}) {
+      const int body = m->geom_bodyid[g];
+      if (body != 0 && body != robot.foot_body_ids[0] && body != robot.foot_body_ids[1]) link_contact = true;
+    }
+  }
+  EXPECT_TRUE(link_contact);
+  const double z = d->xpos[3 * robot.root_body_id + 2];
+  EXPECT_GT(z, 0.05);  // resting on its links, not sunk through the floor
+  EXPECT_LT(z, 0.5);   // and it did fall
+  EXPECT_LT(mju_norm(d->qvel, m->nv), 0.5);
+  for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(d->warning[w].number, 0) << "MuJoCo warning " << w;
+}
