@@ -17,11 +17,18 @@ struct ScryptParams {
   std::uint32_t p = 1;
 };
 
-/// Decrypts a keystore (reads `crypto` or `Crypto`). Wrong password: `wrong_password` (MAC mismatch);
-/// malformed JSON fields: `invalid_keystore` naming the field. Never puts the password or key in errors.
+/// n a power of two ≥ 2, r and p positive, at most 1 GiB of scrypt memory; else `invalid_scrypt_params`.
+Status check_scrypt_params(const ScryptParams& params);
+
+/// Decrypts a keystore (reads `crypto` or `Crypto`; kdf scrypt or pbkdf2/hmac-sha256; hex with or without
+/// 0x). Wrong password: `wrong_password` (MAC mismatch); malformed fields, costly KDF parameters or an
+/// `address` that does not match the key: `invalid_keystore` naming the field; another cipher or kdf:
+/// `unsupported_keystore`. The password is used as its UTF-8 bytes (ethers NFKC-normalises first: use ASCII
+/// or NFKC passwords for files shared with ethers). Never puts the password or key in errors.
 Result<PrivateKey> decrypt_keystore(const nlohmann::json& keystore, std::string_view password);
 
 /// Encrypts with fresh random salt/iv/uuid; writes `crypto`, version 3, lower-case address without 0x.
+/// Precondition: check_scrypt_params(params) passes (else std::invalid_argument).
 nlohmann::json encrypt_keystore(const PrivateKey& key, std::string_view password, const ScryptParams& params = {});
 
 }  // namespace han::eip712
