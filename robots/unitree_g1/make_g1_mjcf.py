@@ -7,6 +7,7 @@ frame). Everything else is this project's: primitive collision geometry (no mesh
 torque motors with the SPEC §4.2 limits, the floor, solver options and the standing keyframe.
 
 Usage: make_g1_mjcf.py REFERENCE_G1_XML OUT_XML [STAND_HEIGHT]
+       make_g1_mjcf.py --check REFERENCE_G1_XML OUT_XML   (exit 1 when OUT_XML is not the generated text)
 """
 import sys
 import xml.etree.ElementTree as ET
@@ -185,9 +186,20 @@ def build(ref_path, stand_height):
     return header + ET.tostring(root, encoding="unicode") + "\n"
 
 
-if __name__ == "__main__":
-    if len(sys.argv) not in (3, 4):
+def main(argv):
+    if len(argv) == 4 and argv[1] == "--check":
+        with open(argv[3], encoding="utf-8") as f:
+            current = f.read() == build(argv[2], STAND_HEIGHT)
+        if not current:
+            print(f"{argv[3]} differs from what make_g1_mjcf.py generates; regenerate it", file=sys.stderr)
+        return 0 if current else 1
+    if len(argv) not in (3, 4):
         sys.exit(__doc__)
-    height = float(sys.argv[3]) if len(sys.argv) == 4 else STAND_HEIGHT
-    with open(sys.argv[2], "w", encoding="utf-8") as f:
-        f.write(build(sys.argv[1], height))
+    height = float(argv[3]) if len(argv) == 4 else STAND_HEIGHT
+    with open(argv[2], "w", encoding="utf-8") as f:
+        f.write(build(argv[1], height))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
