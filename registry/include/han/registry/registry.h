@@ -1,0 +1,113 @@
+// The registry: one SQLite database holding episodes, attestations, the verifiable log, checkpoints,
+// the signing record and the ledgers. Thread-safe: one writer at a time, many concurrent readers (WAL).
+//
+// Every mutating call is one transaction that either applies fully or not at all. Busy beyond the
+// bounded wait is the error `db_busy`, never a silent drop.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "han/registry/config.h"
+#include "han/registry/records.h"
+
+namespace han::registry {
+
+/// Signs a digest with the oracle key(s); called inside the checkpoint transaction.
+using Signer = std::function<Result<std::vector<Signature>>(const Bytes32& digest)>;
+
+struct InclusionProof {
+  std::uint64_t index = 0;
+  std::uint64_t tree_size = 0;
+  Bytes32 leaf_hash;
+  std::vector<Bytes32> proof;
+};
+
+class Registry {
+ public:
+  /// Opens (creating and migrating as needed) the database at `path`. The domain is recorded on first
+  /// open; a different domain later is refused (`domain_mismatch`).
+  static Result<std::unique_ptr<Registry>> open(const std::string& path, const RegistryConfig& config,
+                                                const OpenOptions& options = {});
+  /// Opens an existing database for reading only, with the domain it recorded (auditors, hanctl).
+  static Result<std::unique_ptr<Registry>> open_read_only(const std::string& path, const OpenOptions& options = {});
+  ~Registry();
+  Registry(const Registry&) = delete;
+  Registry& operator=(const Registry&) = delete;
+
+  const RegistryConfig& config() const;
+
+  // --- Episodes (SPEC §2 steps 8–10) ---
+  /// Re-checks the duplicate, then records capacity use, the attestation and its signing record, the log
+  /// leaf and the eligibility record in one transaction. A known episodeHash returns the stored
+  /// attestation (duplicate = true) and records nothing.
+  Result<AcceptOutcome> accept_episode(const AcceptRequest& request);
+  Status record_rejection(const RejectRequest& request);
+  Result<std::optional<StoredAttestation>> find_attestation(const Bytes32& episode_hash) const;
+  Result<std::optional<StoredAttestation>> attestation_at(std::uint64_t log_index) const;
+
+  // --- Signing record (SPEC §3.3) ---
+  /// Records `digest` for (kind, subject) before the signatures may leave. The same digest again returns
+  /// the stored signatures; a different digest for the same subject is `signing_conflict`.
+  Result<std::vector<Signature>> record_signature(SigningKind kind, ByteView subject, const Bytes32& digest,
+                                                  const std::vector<Signature>& signatures);
+
+  // --- Verifiable log (SPEC §7) ---
+  Result<std::uint64_t> log_size() const;
+  /// Root at any size ≤ the current size.
+  Result<Bytes32> log_root(std::optional<std::uint64_t> size = std::nullopt) const;
+  Result<InclusionProof> inclusion_proof(std::uint64_t index, std::optional<std::uint64_t> size = std::nullopt) const;
+  Result<std::vector<Bytes32>> consistency_proof(std::uint64_t from, std::uint64_t to) const;
+  /// Leaf data (attestation digests) in [start, start + count).
+  Result<std::vector<Bytes32>> log_entries(std::uint64_t start, std::uint64_t count) const;
+
+  /// Signs and stores a LogCheckpoint of the current tree. If one exists for this size it is returned
+  /// unchanged (never two different checkpoints for one size) and `sign` is not called.
+  Result<StoredCheckpoint> make_checkpoint(std::uint64_t timestamp, const Signer& sign);
+  Result<std::optional<StoredCheckpoint>> latest_checkpoint() const;
+  Result<std::optional<StoredCheckpoint>> checkpoint_at(std::uint64_t tree_size) const;
+  Result<std::vector<StoredCheckpoint>> checkpoints() const;
+
+  // --- Devices (SPEC §2 step 3, §3) ---
+  /// Binds binding.device to binding.contributor; `signature` must recover to the contributor over the
+  /// DeviceBinding digest. One device, one contributor: any other binding of a bound device is refused.
+  Status bind_device(const eip712::DeviceBinding& binding, const Signature& signature);
+  Result<std::optional<Address>> device_contributor(const Address& device) const;
+
+  // --- veHAN (SPEC §6.1) ---
+  /// Applies one mirrored chain event; a replayed event id is a no-op (a different payload under a known
+  /// id is `event_id_conflict`).
+  Status apply_ve_event(const VeEvent& event);
+  Result<VeLock> ve_lock(const Address& owner) const;
+  /// amount · (unlock − t) / MAXTIME for the lock as it stood at time t (0 when none or expired).
+  Result<uint256> ve_power(const Address& owner, std::uint64_t t) const;
+
+  // --- Motion Credits (SPEC §6.2) ---
+  Result<PurchaseReceipt> purchase_credits(const CreditPurchase& purchase);
+  Result<CapacityState> capacity(const Address& contributor, std::uint64_t t) const;
+  Result<ContributorTotals> contributor_totals(const Address& contributor) const;
+  Result<std::array<uint256, kPoolCount>> pool_totals() const;
+  std::uint64_t epoch_of(std::uint64_t t) const;
+
+  // --- Eligibility (SPEC §6.3) ---
+  Result<std::vector<EligibilityRecord>> eligibility(const Address& contributor) const;
+  /// Always `claims_disabled` (see claims.h).
+  Status claim(const Address& contributor) const;
+
+  // --- API keys (SPEC §9), stored as SHA-256 hashes ---
+  Status add_api_key(const std::string& key_id, Role role, std::string_view secret, std::uint64_t created_at);
+  Status revoke_api_key(const std::string& key_id);
+  /// The role of a presented key (constant-time compare), or `unauthorized`.
+  Result<Role> authenticate(std::string_view secret) const;
+
+  struct Impl;
+
+ private:
+  explicit Registry(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace han::registry

@@ -1,0 +1,76 @@
+// Registry: signed LogCheckpoints. One checkpoint per tree size, ever (the signing record enforces it).
+#include "codec.h"
+#include "log_store.h"
+#include "registry_impl.h"
+#include "signing_record.h"
+
+namespace han::registry {
+
+namespace {
+constexpr const char* kSelect = "SELECT tree_size, root_hash, timestamp, digest, signatures FROM checkpoints ";
+
+StoredCheckpoint checkpoint_row(const sql::Stmt& st) {
+  StoredCheckpoint c;
+  c.checkpoint.tree_size = st.u64(0);
+  c.checkpoint.root_hash = st.b32(1);
+  c.checkpoint.timestamp = st.u64(2);
+  c.digest = st.b32(3);
+  c.signatures = signatures_col(st, 4);
+  return c;
+}
+
+std::optional<StoredCheckpoint> one(sql::Stmt& st) {
+  if (!st.step()) return std::nullopt;
+  auto c = checkpoint_row(st);
+  st.reset();
+  return c;
+}
+}  // namespace
+
+Result<StoredCheckpoint> Registry::make_checkpoint(std::uint64_t timestamp, const Signer& sign) {
+  return impl_->write([&](sql::Db& db) -> Result<StoredCheckpoint> {
+    const std::uint64_t size = log_store::size(db);
+    static const std::string kAtSize = std::string(kSelect) + "WHERE tree_size = ?1";
+    if (auto existing = one(db.q(kAtSize.c_str(), size))) return *existing;
+
+    StoredCheckpoint c;
+    c.checkpoint = {size, merkle::root(size, log_store::nodes(db)), timestamp};
+    c.digest = eip712::digest(c.checkpoint, impl_->config.domain);
+    auto sigs = sign(c.digest);
+    if (!sigs) return sigs.error();
+    auto recorded = signing::record(db, SigningKind::checkpoint, signing::checkpoint_subject(size), c.digest, *sigs,
+                                    timestamp);
+    if (!recorded) return recorded.error();
+    c.signatures = *recorded;
+    db.q("INSERT INTO checkpoints(tree_size, root_hash, timestamp, digest, signatures) VALUES(?1, ?2, ?3, ?4, ?5)",
+         size, c.checkpoint.root_hash, timestamp, c.digest, encode_signatures(c.signatures))
+        .run();
+    return c;
+  });
+}
+
+Result<std::optional<StoredCheckpoint>> Registry::latest_checkpoint() const {
+  return impl_->read([](sql::Db& db) -> Result<std::optional<StoredCheckpoint>> {
+    static const std::string kLatest = std::string(kSelect) + "ORDER BY tree_size DESC LIMIT 1";
+    return one(db.q(kLatest.c_str()));
+  });
+}
+
+Result<std::optional<StoredCheckpoint>> Registry::checkpoint_at(std::uint64_t tree_size) const {
+  return impl_->read([&](sql::Db& db) -> Result<std::optional<StoredCheckpoint>> {
+    static const std::string kAtSize = std::string(kSelect) + "WHERE tree_size = ?1";
+    return one(db.q(kAtSize.c_str(), tree_size));
+  });
+}
+
+Result<std::vector<StoredCheckpoint>> Registry::checkpoints() const {
+  return impl_->read([](sql::Db& db) -> Result<std::vector<StoredCheckpoint>> {
+    static const std::string kAll = std::string(kSelect) + "ORDER BY tree_size";
+    std::vector<StoredCheckpoint> out;
+    auto& st = db.q(kAll.c_str());
+    while (st.step()) out.push_back(checkpoint_row(st));
+    return out;
+  });
+}
+
+}  // namespace han::registry

@@ -1,0 +1,13 @@
+// Internal: versioned schema migrations (PRAGMA user_version), each applied in its own transaction.
+#pragma once
+
+#include "sqlite.h"
+
+namespace han::registry {
+
+inline constexpr int kSchemaVersion = 1;
+
+/// Brings the schema to kSchemaVersion. Refuses (`schema_too_new`) a database from a newer release.
+Status migrate(sql::Db& db);
+
+}  // namespace han::registry

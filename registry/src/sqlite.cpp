@@ -1,0 +1,144 @@
+#include "sqlite.h"
+
+#include <string>
+
+namespace han::registry::sql {
+
+Error sqlite_error(int rc, std::string_view what, sqlite3* db) {
+  const int primary = rc & 0xff;
+  std::string detail = std::string(what) + ": " + (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
+  if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED) return make_error("db_busy", detail);
+  if (primary == SQLITE_CONSTRAINT) return make_error("db_constraint", detail);
+  if (primary == SQLITE_FULL) return make_error("db_full", detail);
+  if (primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB) return make_error("db_corrupt", detail);
+  return make_error("db_error", detail);
+}
+
+namespace {
+[[noreturn]] void fail(int rc, std::string_view what, sqlite3* db) { throw DbFailure{sqlite_error(rc, what, db)}; }
+void check_bind(int rc, sqlite3* db) {
+  if (rc != SQLITE_OK) fail(rc, "bind", db);
+}
+}  // namespace
+
+void Stmt::reset() {
+  sqlite3_reset(st_);
+  sqlite3_clear_bindings(st_);
+}
+
+bool Stmt::step() {
+  const int rc = sqlite3_step(st_);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  // Read the message before reset clears it.
+  Error e = sqlite_error(rc, sqlite3_sql(st_), db_);
+  sqlite3_reset(st_);
+  throw DbFailure{std::move(e)};
+}
+
+void Stmt::bind(int i, std::int64_t v) { check_bind(sqlite3_bind_int64(st_, i, v), db_); }
+void Stmt::bind(int i, double v) { check_bind(sqlite3_bind_double(st_, i, v), db_); }
+void Stmt::bind(int i, std::string_view v) {
+  check_bind(sqlite3_bind_text64(st_, i, v.data(), v.size(), SQLITE_TRANSIENT, SQLITE_UTF8), db_);
+}
+void Stmt::bind(int i, ByteView v) {
+  // A zero-length blob must still be a blob, not NULL: pass a non-null pointer.
+  static const std::uint8_t kEmpty = 0;
+  check_bind(sqlite3_bind_blob64(st_, i, v.empty() ? &kEmpty : v.data(), v.size(), SQLITE_TRANSIENT), db_);
+}
+void Stmt::bind(int i, std::nullopt_t) { check_bind(sqlite3_bind_null(st_, i), db_); }
+
+std::string Stmt::text(int col) const {
+  const auto* p = sqlite3_column_text(st_, col);
+  const int n = sqlite3_column_bytes(st_, col);
+  return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(n)) : std::string();
+}
+
+Bytes Stmt::blob(int col) const {
+  const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(st_, col));
+  const int n = sqlite3_column_bytes(st_, col);
+  return p ? Bytes(p, p + n) : Bytes();
+}
+
+Bytes32 Stmt::b32(int col) const {
+  const Bytes b = blob(col);
+  if (b.size() != 32) throw DbFailure{make_error("db_corrupt", "stored hash is not 32 bytes")};
+  return Bytes32::from_span(b);
+}
+
+Address Stmt::addr(int col) const {
+  const Bytes b = blob(col);
+  if (b.size() != 20) throw DbFailure{make_error("db_corrupt", "stored address is not 20 bytes")};
+  return Address::from_span(b);
+}
+
+Result<std::unique_ptr<Db>> Db::open(const std::string& path, const Options& options) {
+  sqlite3* raw = nullptr;
+  const int flags = (options.read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE)) |
+                    SQLITE_OPEN_NOMUTEX;
+  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
+  if (rc != SQLITE_OK) {
+    Error e = sqlite_error(rc, "open " + path, raw);
+    sqlite3_close(raw);
+    return e;
+  }
+  std::unique_ptr<Db> db(new Db(raw));
+  sqlite3_extended_result_codes(raw, 1);
+  sqlite3_busy_timeout(raw, options.busy_timeout_ms);
+  try {
+    if (!options.read_only) db->exec("PRAGMA journal_mode=WAL");
+    db->exec(options.durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
+    db->exec("PRAGMA foreign_keys=ON");
+  } catch (const DbFailure& f) {
+    return f.error;
+  }
+  return db;
+}
+
+Db::~Db() {
+  cache_.clear();  // statements must be finalised before the connection closes
+  sqlite3_close(db_);
+}
+
+void Db::exec(const char* sql) {
+  char* msg = nullptr;
+  const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &msg);
+  sqlite3_free(msg);
+  if (rc != SQLITE_OK) fail(rc, sql, db_);
+}
+
+Stmt& Db::prepare(const char* sql) {
+  auto it = cache_.find(sql);
+  if (it == cache_.end()) {
+    sqlite3_stmt* st = nullptr;
+    const int rc = sqlite3_prepare_v3(db_, sql, -1, SQLITE_PREPARE_PERSISTENT, &st, nullptr);
+    if (rc != SQLITE_OK) fail(rc, sql, db_);
+    it = cache_.emplace(sql, std::make_unique<Stmt>(db_, st)).first;
+  }
+  it->second->reset();
+  return *it->second;
+}
+
+void Db::reset_all() {
+  for (auto& [sql, st] : cache_) st->reset();
+}
+
+Transaction::Transaction(Db& db, bool write) : db_(db) {
+  db_.exec(write ? "BEGIN IMMEDIATE" : "BEGIN DEFERRED");
+  open_ = true;
+}
+
+Transaction::~Transaction() {
+  if (!open_) return;
+  db_.reset_all();
+  // A failed rollback leaves nothing to do: SQLite rolls back on close or next open.
+  sqlite3_exec(db_.raw(), "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
+void Transaction::commit() {
+  db_.reset_all();
+  db_.exec("COMMIT");
+  open_ = false;
+}
+
+}  // namespace han::registry::sql
