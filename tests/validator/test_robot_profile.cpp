@@ -159,3 +159,46 @@ TEST(RobotProfile, BrokenMjcfIsModelLoadFailed) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, "model_load_failed");
 }
+
+namespace {
+
+// Loads the shipped profile against a copy of the shipped MJCF with `from` replaced by `to`.
+han::Result<hv::Robot> load_with_edited_mjcf(const std::string& from, const std::string& to) {
+  std::ifstream in(kRobots + "/unitree_g1/g1.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = xml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) xml.replace(at, from.size(), to);
+  const std::string mjcf = temp_path("edited.xml");
+  std::ofstream(mjcf) << xml;
+  json j = shipped_profile();
+  j["mjcf"] = mjcf;  // an absolute path wins over the profile folder
+  const std::string path = temp_path("edited_profile.json");
+  std::ofstream(path) << j.dump();
+  auto r = hv::load_robot_profile(path);
+  std::filesystem::remove(path);
+  std::filesystem::remove(mjcf);
+  return r;
+}
+
+}  // namespace
+
+TEST(RobotProfile, ActuatorsAreCheckedPerJoint) {
+  const std::string knee = R"(<motor name="left_knee_joint" joint="left_knee_joint" gear="1" ctrlrange="-139 139" forcerange="-139 139" />)";
+  // A position servo is not a torque motor.
+  expect_invalid(load_with_edited_mjcf(knee, R"(<position name="left_knee_joint" joint="left_knee_joint" kp="100" ctrlrange="-0.08 2.8" forcerange="-139 139" />)"),
+                 "torque_limits[3]");
+  // A motor whose ctrlrange allows more torque than the limit.
+  expect_invalid(load_with_edited_mjcf(knee, R"(<motor name="left_knee_joint" joint="left_knee_joint" gear="2" ctrlrange="-139 139" forcerange="-139 139" />)"),
+                 "torque_limits[3]");
+  // No actuator, or two, on the joint.
+  expect_invalid(load_with_edited_mjcf(knee, ""), "joints[3]");
+  expect_invalid(load_with_edited_mjcf(knee, knee + R"(<motor name="extra" joint="left_knee_joint" ctrlrange="-1 1" forcerange="-1 1" />)"),
+                 "joints[3]");
+}
+
+TEST(RobotProfile, JointsMustBeHinges) {
+  expect_invalid(load_with_edited_mjcf(R"(<joint name="left_knee_joint" axis="0 1 0")",
+                                       R"(<joint name="left_knee_joint" type="slide" axis="0 1 0")"),
+                 "joints[3]");
+}
