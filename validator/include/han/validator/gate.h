@@ -14,6 +14,7 @@
 #include "han/validator/bands.h"
 #include "han/validator/motion.h"
 #include "han/validator/robot.h"
+#include "han/validator/stage1.h"
 #include "han/validator/stage2.h"
 #include "han/validator/tracker.h"
 #include "han/validator/validator_id.h"
@@ -25,10 +26,13 @@ struct GateConfig {
   TrackerConfig tracker;
   FallCriterion fall;
   BandConfig bands;
-  nlohmann::json stage1 = nlohmann::json::object();  ///< stage-1 thresholds, as stage1.h reads them
+  Stage1Config stage1;
 };
 
 Result<GateConfig> gate_config_from_json(const nlohmann::json& j);
+/// The stage-1 thresholds config may set (field "stage1"); the rest keep stage1.h's defaults.
+Result<Stage1Config> stage1_config_from_json(const nlohmann::json& j);
+nlohmann::json to_json(const Stage1Config& c);
 /// Reads config/gate.json (or another file). Fails with `config_invalid` naming the field.
 Result<GateConfig> load_gate_config(const std::string& path);
 nlohmann::json to_json(const GateConfig& c);

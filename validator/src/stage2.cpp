@@ -1,0 +1,135 @@
+// Stage 2: simulate, check the fall criterion every step, measure at the motion's frame rate.
+#include "han/validator/stage2.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stage2_metrics.h"
+
+namespace han::validator {
+namespace {
+
+struct RootDeviation {
+  double height = 0, orient = 0, horiz = 0;
+};
+
+RootDeviation root_deviation(const double* q, const double* q_ref) {
+  RootDeviation r;
+  r.height = std::abs(q[2] - q_ref[2]);
+  r.horiz = std::hypot(q[0] - q_ref[0], q[1] - q_ref[1]);
+  const double dot = q[3] * q_ref[3] + q[4] * q_ref[4] + q[5] * q_ref[5] + q[6] * q_ref[6];
+  r.orient = 2.0 * std::acos(std::min(1.0, std::abs(dot)));
+  return r;
+}
+
+std::string fall_reason(const RootDeviation& r, const FallCriterion& c) {
+  if (r.height > c.max_height_dev_m) return "fall_height";
+  if (r.orient > c.max_orient_dev_rad) return "fall_orientation";
+  if (r.horiz > c.max_horiz_dev_m) return "fall_drift";
+  return {};
+}
+
+// A MuJoCo warning raised during this run means the simulation is no longer trustworthy.
+std::string new_warning(const mjData* d, const std::array<int, mjNWARNING>& before) {
+  static const char* const kNames[mjNWARNING] = {"inertia", "contactfull", "cnstrfull", "vgeomfull",
+                                                 "badqpos", "badqvel",     "badqacc",   "badctrl"};
+  for (int w = 0; w < mjNWARNING; ++w) {
+    if (w == mjWARN_VGEOMFULL) continue;
+    if (d->warning[w].number != before[w]) return std::string("unstable_") + kNames[w];
+  }
+  return {};
+}
+
+class Simulation {
+ public:
+  Simulation(const Robot& robot, const mjModel* m, const TrackingReference& ref, TrackingController& ctl,
+             const FallCriterion& fall, double fps)
+      : robot_(robot), m_(m), ref_(ref), ctl_(ctl), fall_(fall), metrics_(robot, m, ref, fps), d_(make_data(m)) {}
+
+  Stage2Result run() {
+    start();
+    const int last = ref_.samples() - 1;
+    int step = 0;
+    for (; step <= last; ++step) {
+      mj_step1(m_, d_.get());
+      const RootDeviation dev = root_deviation(d_->qpos + root_qadr_, ref_.qpos_at(step) + root_qadr_);
+      if (std::string why = fall_reason(dev, fall_); !why.empty()) {
+        res_.fall_reason = why;
+        break;
+      }
+      metrics_.observe(d_.get(), step, out_, dev.height, dev.orient, dev.horiz);
+      if (step == last) break;
+      ctl_.compute(m_, d_.get(), step, out_);
+      apply(out_);
+      metrics_.command(out_);
+      mj_step2(m_, d_.get());
+      if (std::string why = new_warning(d_.get(), warnings_); !why.empty()) {
+        res_.fall_reason = why;
+        ++step;
+        break;
+      }
+    }
+    res_.survived = res_.fall_reason.empty();
+    res_.tracked_s = res_.survived ? last * ref_.dt : step * ref_.dt;
+    res_.duration_s = last * ref_.dt;
+    res_.sim_seconds = step * ref_.dt;
+    metrics_.finish(res_);
+    return std::move(res_);
+  }
+
+ private:
+  void start() {
+    const int jnt = m_->body_jntadr[robot_.root_body_id];
+    root_qadr_ = m_->jnt_qposadr[jnt];
+    root_body_ = robot_.root_body_id;
+    mj_resetData(m_, d_.get());
+    mju_copy(d_->qpos, ref_.qpos_at(0), m_->nq);
+    mju_copy(d_->qvel, ref_.qvel_at(0), m_->nv);
+    for (int w = 0; w < mjNWARNING; ++w) warnings_[w] = d_->warning[w].number;
+    ctl_.reset(m_, ref_);
+  }
+
+  // Torques as commanded; the assist force acts at the whole-body CoM, so the root body (where
+  // xfrc_applied acts, at its own CoM) also gets the moment of that offset.
+  void apply(const ControlOutput& out) {
+    for (int a = 0; a < m_->nu; ++a) d_->ctrl[a] = out.torque[static_cast<std::size_t>(a)];
+    double* xfrc = d_->xfrc_applied + 6 * root_body_;
+    double arm[3], moment[3];
+    mju_sub3(arm, d_->subtree_com, d_->xipos + 3 * root_body_);
+    mju_cross(moment, arm, out.assist_force.data());
+    for (int k = 0; k < 3; ++k) {
+      xfrc[k] = out.assist_force[k];
+      xfrc[3 + k] = out.assist_torque[k] + moment[k];
+    }
+  }
+
+  const Robot& robot_;
+  const mjModel* m_;
+  const TrackingReference& ref_;
+  TrackingController& ctl_;
+  FallCriterion fall_;
+  Stage2Metrics metrics_;
+  DataPtr d_;
+  ControlOutput out_;
+  Stage2Result res_;
+  std::array<int, mjNWARNING> warnings_{};
+  int root_qadr_ = 0, root_body_ = 0;
+};
+
+}  // namespace
+
+Result<Stage2Result> run_stage2(const Robot& robot, const mjModel* m, const TrackingReference& ref,
+                                TrackingController& controller, const FallCriterion& fall, double fps) {
+  install_mujoco_handlers();
+  if (ref.samples() < 2 || ref.nq != m->nq || ref.nv != m->nv) {
+    return make_error("reference_invalid", "reference does not match the model", "reference");
+  }
+  try {
+    Simulation sim(robot, m, ref, controller, fall, fps);
+    return sim.run();
+  } catch (const MujocoError& e) {
+    return make_error("simulation_failed", e.what(), "stage2");
+  }
+}
+
+}  // namespace han::validator
