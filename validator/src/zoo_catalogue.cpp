@@ -29,7 +29,7 @@ const std::vector<Feasible>& feasible_table() {
        [](const zoo::ZooBody& b, double T) { return zoo::build_wave(b, T, false); }},
       {"wave_both", "both arms raised and waving while standing",
        [](const zoo::ZooBody& b, double T) { return zoo::build_wave(b, T, true); }},
-      {"turn_in_place", "stepping turn to the left, 18° per pair of steps", zoo::build_turn_in_place},
+      {"turn_in_place", "stepping turn 90° to the left, 22.5° per pair of steps", zoo::build_turn_in_place},
       {"step_in_place", "stepping in place, 0.7 s per step, 7 cm foot clearance", zoo::build_step_in_place},
       {"walk_0.3", "forward walk at 0.3 m/s (ZMP preview control)",
        [](const zoo::ZooBody& b, double T) { return zoo::build_walk(b, T, 0.3); }},

@@ -44,8 +44,8 @@ bool room_for_step(const GaitPlan& plan, double T, int extra_steps) {
 
 GaitTiming timing_for_step(double step_s, double clearance) {
   GaitTiming tm;
-  tm.single_s = 0.75 * step_s;
-  tm.double_s = 0.25 * step_s;
+  tm.single_s = 0.8 * step_s;
+  tm.double_s = 0.2 * step_s;
   tm.clearance_m = clearance;
   return tm;
 }
@@ -60,7 +60,7 @@ Result<Motion> build_step_in_place(const ZooBody& body, double T) {
 }
 
 Result<Motion> build_turn_in_place(const ZooBody& body, double T) {
-  constexpr double kTurnPerPair = kPi / 10;  // 18°: five pairs make a quarter turn
+  constexpr double kTurnPerPair = kPi / 8;  // 22.5°: four pairs make a quarter turn
   GaitPlan plan(body, body.stance, kStartS, timing_for_step(0.75, 0.06));
   const Eigen::Vector2d c(0.5 * (body.stance[0].x + body.stance[1].x), 0.5 * (body.stance[0].y + body.stance[1].y));
   const auto turned = [&](int foot, double yaw) {
@@ -68,7 +68,8 @@ Result<Motion> build_turn_in_place(const ZooBody& body, double T) {
     return FootPlacement{p.x(), p.y(), yaw};
   };
   double yaw = 0;
-  while (room_for_step(plan, T, 1)) {
+  // A quarter turn in the default 10 s; a longer motion keeps turning.
+  while (room_for_step(plan, T, 1) && (yaw < kPi / 2 - 1e-9 || T > kZooDefaultDurationS)) {
     yaw += kTurnPerPair;
     plan.step(0, turned(0, yaw));  // the left foot opens the turn, the right one closes it
     plan.step(1, turned(1, yaw));

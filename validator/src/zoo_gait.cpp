@@ -7,9 +7,9 @@
 namespace han::validator::zoo {
 namespace {
 
-// The swing foot moves in the plane only while it is clear of the floor (the middle 70 % of the swing).
-constexpr double kPlanarStart = 0.15;
-constexpr double kPlanarSpan = 0.70;
+// The swing foot moves in the plane only while it is clear of the floor (after the first 5 % of the swing; it is then a few tenths of a millimetre up).
+constexpr double kPlanarStart = 0.05;
+constexpr double kPlanarSpan = 0.90;
 // The heel rises over the second half of the double support (the ZMP is then ahead of the trailing
 // foot's toes); the swing keeps the foot pitched while it trails and brings it flat before landing.
 constexpr double kHeelRiseStart = 0.5;
