@@ -2,9 +2,9 @@
 //
 // 1. The generalized force the motion needs, without MuJoCo's soft contacts:
 //      τ = M(q)·qacc + c(q, qvel) − qfrc_passive        (M includes armature; c = Coriolis + gravity)
-//    computed with mj_kinematics, mj_comPos, mj_crb, mj_tendon, mj_comVel, mj_passive, mj_rne — never
+//    computed with mj_kinematics, mj_comPos, mj_crb, mj_comVel, mj_passive, mj_rne — never
 //    mj_inverse, whose soft-contact forces are unusable on real references (SPEC §5.2). Frictionloss is
-//    not modelled.
+//    not modelled; tendon passive forces neither (tendon velocities are not computed: the G1 has none).
 // 2. Contact forces at the active points inside linearised friction pyramids: f_i = Σ_k c_ik d_k with
 //    d_k = ẑ + μ·(cos θ_k, sin θ_k, 0), θ_k = 2πk/E, c ≥ 0 (flat floor at z = 0, normal +z). The
 //    coefficients minimise ‖W (J_baseᵀ f − τ_base)‖² + λ‖c‖² by NNLS (W scales the torque rows by

@@ -12,8 +12,8 @@ struct NnlsStatus {
   double residual_norm = 0;  ///< ‖A x − b‖₂ at return
 };
 
-/// A reusable solver: its workspace grows to the largest problem seen and is then reused, so repeated
-/// solves of the same size do not allocate. Not shared between threads; deterministic.
+/// A reusable solver: its vectors and matrices are kept between solves (only the QR of the passive
+/// columns may reallocate when their count changes). Not shared between threads; deterministic.
 class NnlsSolver {
  public:
   /// Solves into `x` (resized to A.cols()). `max_iterations` ≤ 0 means 3·A.cols(). `tolerance` is the
@@ -22,10 +22,14 @@ class NnlsSolver {
                    int max_iterations = 0, double tolerance = 1e-10);
 
  private:
-  Eigen::VectorXd w_, z_, s_, r_;
+  void solve_passive(const Eigen::MatrixXd& A, const Eigen::VectorXd& b);
+
+  Eigen::VectorXd w_, z_, r_, zp_;
   Eigen::MatrixXd ap_;
   Eigen::VectorXi passive_;  // 1 when the variable is in the passive (free) set
-  Eigen::VectorXi pidx_;
+  Eigen::VectorXi pidx_;     // passive indices, first np_ entries
+  int np_ = 0;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
 };
 
 /// Convenience: a fresh solver.

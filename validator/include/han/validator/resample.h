@@ -33,6 +33,7 @@ struct QposLayout {
   std::vector<int> joint_qpos_adr;  ///< per motion joint
   std::vector<int> joint_dof_adr;   ///< per motion joint
   std::vector<double> qpos0;      ///< the model's qpos0: fills entries the motion does not set
+  std::vector<int> joint_ids;     ///< model joint id per motion joint
 };
 
 /// Layout of `robot` (its root body's free joint and joint_qpos_adr / joint_dof_adr).

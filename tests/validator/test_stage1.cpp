@@ -1,0 +1,237 @@
+// Stage 1 (SPEC §5.1) on motions built from the robot's nominal pose: feasible ones pass with ≈0 residual
+// and skate, each fake shows the reason it is fake.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "han/validator/contact_dynamics.h"
+#include "han/validator/motion_io.h"
+#include "han/validator/stage1.h"
+#include "test_motion_util.h"
+
+namespace han::validator {
+namespace {
+
+class Stage1 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { robot_ = new Robot(testing::project_g1()); }
+  static void TearDownTestSuite() { delete robot_; }
+  static const Robot& robot() { return *robot_; }
+  static Robot* robot_;
+
+  // Standing in the nominal pose for `seconds`; `edit(frame, t)` may change each frame.
+  template <typename Edit>
+  static Motion standing(double seconds, Edit edit, double fps = 30) {
+    const NominalPose& p = robot().profile.nominal_pose;
+    Motion m;
+    m.fps = fps;
+    m.joint_count = static_cast<int>(p.joints.size());
+    const int n = static_cast<int>(std::lround(seconds * fps)) + 1;
+    for (int i = 0; i < n; ++i) {
+      MotionFrame f{p.root_pos, p.root_quat_wxyz, p.joints, std::nullopt};
+      edit(f, i / fps);
+      m.frames.push_back(f);
+    }
+    auto v = validate_motion(m, {});
+    EXPECT_TRUE(v.ok()) << (v.ok() ? "" : v.error().code + " " + v.error().field);
+    return std::move(v).value();
+  }
+  static Motion standing(double seconds) { return standing(seconds, [](MotionFrame&, double) {}); }
+
+  static Stage1Result run(const Motion& m, const Stage1Config& c = {}) {
+    auto r = run_stage1(robot(), m, c);
+    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().code + " " + r.error().detail);
+    return std::move(r).value();
+  }
+  static bool has(const Stage1Result& r, const std::string& code, int frame = -1) {
+    for (const auto& v : r.violations)
+      if (v.code == code && (frame < 0 || v.frame == frame)) return true;
+    return false;
+  }
+  static std::string all(const Stage1Result& r) {
+    std::string s;
+    for (const auto& x : r.reasons) s += x + "\n";
+    return s;
+  }
+};
+Robot* Stage1::robot_ = nullptr;
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3 - 2 * x);
+}
+
+TEST_F(Stage1, StandingStillIsConsistent) {
+  const Stage1Result r = run(standing(3.0));
+  EXPECT_TRUE(r.kinematic_ok) << all(r);
+  EXPECT_LT(r.residual_g_peak, 0.01);
+  EXPECT_LT(r.residual_torque_nm_peak, 0.5);
+  EXPECT_LT(r.foot_skate_cm_s, 0.01);
+  EXPECT_DOUBLE_EQ(r.contact_fraction, 1.0);
+  EXPECT_FALSE(r.contacts_from_flags);
+  ASSERT_EQ(r.series.residual_g.size(), 91u);
+  ASSERT_EQ(r.peak_torque_ratio.size(), 29u);
+  EXPECT_GT(r.peak_torque_ratio_max, 0.0);  // knees and ankles hold the pose
+  EXPECT_LT(r.peak_torque_ratio_max, 1.0);
+}
+
+TEST_F(Stage1, FloatingRootNeedsTheWholeGravityWrench) {
+  // Root +0.3 m from 1 s to 2 s (0.25 s smooth ramps): feet off the floor while "standing".
+  const Motion m = standing(3.0, [](MotionFrame& f, double t) {
+    f.root_pos[2] += 0.3 * smoothstep((t - 0.75) / 0.25) * (1 - smoothstep((t - 2.0) / 0.25));
+  });
+  const Stage1Result r = run(m);
+  for (std::size_t k = 0; k < r.series.time_s.size(); ++k) {
+    const double t = r.series.time_s[k];
+    if (t > 1.1 && t < 1.9) {
+      EXPECT_NEAR(r.series.residual_g[k], 1.0, 0.02) << "t=" << t;
+      EXPECT_EQ(r.series.contacts[k], (std::array<std::uint8_t, 4>{0, 0, 0, 0}));
+    }
+    if (t < 0.7 || t > 2.3) {
+      EXPECT_LT(r.series.residual_g[k], 0.01) << "t=" << t;
+    }
+  }
+  EXPECT_GT(r.residual_g_mean, 0.25);
+  EXPECT_GT(r.residual_g_peak, 1.0);
+}
+
+TEST_F(Stage1, BallisticFlightNeedsNoWrench) {
+  // The rigid pose thrown upwards, feet well above the floor: free fall needs no force.
+  const Motion m = standing(0.4, [](MotionFrame& f, double t) { f.root_pos[2] = 1.5 + 2.0 * t - 0.5 * 9.81 * t * t; }, 100);
+  const Stage1Result r = run(m);
+  EXPECT_DOUBLE_EQ(r.contact_fraction, 0.0);
+  EXPECT_LT(r.residual_g_peak, 0.01);
+}
+
+TEST_F(Stage1, ContactFlagsOverrideInference) {
+  Motion on = standing(1.0, [](MotionFrame& f, double) { f.contacts = std::array<std::uint8_t, 4>{1, 1, 1, 1}; });
+  Motion off = standing(1.0, [](MotionFrame& f, double) { f.contacts = std::array<std::uint8_t, 4>{0, 0, 0, 0}; });
+  const Stage1Result a = run(on), b = run(off);
+  EXPECT_TRUE(a.contacts_from_flags);
+  EXPECT_LT(a.residual_g_peak, 0.01);
+  EXPECT_NEAR(b.residual_g_mean, 1.0, 1e-3);
+  EXPECT_DOUBLE_EQ(b.foot_skate_cm_s, 0.0);
+}
+
+TEST_F(Stage1, TeleportIsARootSpeedAndAccelerationViolation) {
+  const Motion m = standing(2.0, [](MotionFrame& f, double t) { if (t >= 1.0 - 1e-9) f.root_pos[0] += 0.5; });
+  const Stage1Result r = run(m);
+  EXPECT_FALSE(r.kinematic_ok);
+  EXPECT_TRUE(has(r, "root_speed", 30)) << all(r);
+  EXPECT_TRUE(has(r, "root_acc")) << all(r);
+  EXPECT_NE(r.reasons.front().find("frame 29"), std::string::npos) << all(r);  // root_acc at the frame before
+}
+
+TEST_F(Stage1, JointLimitViolationNamesJointAndFrame) {
+  const Motion m = standing(2.0, [](MotionFrame& f, double t) { if (t > 0.49 && t < 0.8) f.joints[3] = -0.3; });
+  const Stage1Result r = run(m);
+  EXPECT_TRUE(has(r, "joint_limit", 15)) << all(r);
+  bool named = false;
+  for (const auto& v : r.violations)
+    if (v.code == "joint_limit") named = v.detail.find("left_knee_joint") != std::string::npos && v.count == 9;
+  EXPECT_TRUE(named) << all(r);
+  EXPECT_FALSE(has(r, "joint_speed")) << all(r);  // 0.6 rad in one frame is 18 rad/s: a limit, not a speed issue
+}
+
+TEST_F(Stage1, SmallLimitExcessWithinToleranceIsAccepted) {
+  const Motion m = standing(1.0, [](MotionFrame& f, double) { f.joints[5] = 0.2618 + 0.01; });  // ankle roll
+  EXPECT_FALSE(has(run(m), "joint_limit"));
+}
+
+TEST_F(Stage1, UpsideDownRoot) {
+  const Motion m = standing(1.0, [](MotionFrame& f, double) { f.root_quat_wxyz = {0, 1, 0, 0}; f.root_pos[2] = 1.0; });
+  const Stage1Result r = run(m);
+  EXPECT_TRUE(has(r, "upside_down", 0)) << all(r);
+  // Lying on the back (90°) is not upside down.
+  const Motion lying = standing(1.0, [](MotionFrame& f, double) {
+    f.root_quat_wxyz = {std::sqrt(0.5), 0, std::sqrt(0.5), 0};
+    f.root_pos[2] = 0.9;
+  });
+  EXPECT_FALSE(has(run(lying), "upside_down"));
+}
+
+TEST_F(Stage1, GroundPenetration) {
+  const Motion m = standing(1.0, [](MotionFrame& f, double) { f.root_pos[2] -= 0.15; });
+  const Stage1Result r = run(m);
+  EXPECT_TRUE(has(r, "floor_penetration", 0)) << all(r);
+  // Retargeted feet dip a few cm: tolerated.
+  const Motion dip = standing(1.0, [](MotionFrame& f, double) { f.root_pos[2] -= 0.03; });
+  EXPECT_TRUE(run(dip).kinematic_ok) << all(run(dip));
+}
+
+TEST_F(Stage1, NanFrameIsRefusedByTheReader) {
+  Motion m = standing(1.0);
+  m.frames[10].root_pos[2] = NAN;
+  auto csv = parse_motion_csv(write_motion_csv(m), 30, {});
+  ASSERT_FALSE(csv.ok());
+  EXPECT_EQ(csv.error().code, "motion_non_finite");
+  EXPECT_EQ(csv.error().field, "row 11, column 3");
+}
+
+TEST_F(Stage1, SlidingWithPlantedFeetSkates) {
+  // Root moving at 1 m/s along x after a 0.3 s ramp from t = 0.5 s, joints as planted.
+  const Motion m = standing(3.0, [](MotionFrame& f, double t) {
+    const double s = std::max(0.0, t - 0.5);
+    f.root_pos[0] += s < 0.3 ? s * s / 0.6 : 0.15 + (s - 0.3);
+  });
+  const Stage1Result r = run(m);
+  EXPECT_TRUE(r.kinematic_ok) << all(r);
+  EXPECT_GT(r.foot_skate_cm_s, 60.0);
+}
+
+TEST_F(Stage1, ResampledDynamicsAgreeOnStanding) {
+  Stage1Config c;
+  c.id_rate_hz = 100;
+  const Stage1Result r = run(standing(1.0), c);
+  EXPECT_EQ(r.series.time_s.size(), 101u);
+  EXPECT_LT(r.residual_g_peak, 0.01);
+}
+
+TEST_F(Stage1, Deterministic) {
+  const Motion m = standing(2.0, [](MotionFrame& f, double t) { f.joints[0] += 0.2 * std::sin(3 * t); f.root_pos[2] -= 0.02 * std::sin(3 * t); });
+  const Stage1Result a = run(m), b = run(m);
+  EXPECT_EQ(a.series.residual_g, b.series.residual_g);
+  EXPECT_EQ(a.series.joint_torque, b.series.joint_torque);
+  EXPECT_EQ(a.foot_skate_cm_s, b.foot_skate_cm_s);
+}
+
+TEST_F(Stage1, WrongJointCountIsAnError) {
+  Motion m = testing::synthetic_motion(5, 23);
+  MotionLimits lim;
+  lim.expected_joints = 23;
+  m = validate_motion(m, lim).value();
+  auto r = run_stage1(robot(), m);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, "stage1_joint_count");
+}
+
+// Contact dynamics alone: the nominal standing pose on both feet.
+TEST_F(Stage1, ContactDynamicsOfStandingBalanceGravity) {
+  const Robot& rb = robot();
+  const QposLayout l = qpos_layout(rb).value();
+  const ContactLayout cl = contact_layout(rb).value();
+  std::vector<double> qpos = l.qpos0, zero(static_cast<std::size_t>(l.nv), 0.0);
+  const NominalPose& p = rb.profile.nominal_pose;
+  std::copy(p.root_pos.begin(), p.root_pos.end(), qpos.begin() + l.root_qpos_adr);
+  std::copy(p.root_quat_wxyz.begin(), p.root_quat_wxyz.end(), qpos.begin() + l.root_qpos_adr + 3);
+  for (std::size_t j = 0; j < p.joints.size(); ++j) qpos[static_cast<std::size_t>(l.joint_qpos_adr[j])] = p.joints[j];
+  DataPtr d = make_data(rb.model.get());
+  ContactDynamics cd(rb.model.get(), l);
+  const double mg = rb.total_mass * 9.81;
+  const auto& r = cd.solve(d.get(), qpos.data(), zero.data(), zero.data(), cl.points);
+  EXPECT_NEAR(r.base_needed[2], mg, 1e-6 * mg);
+  EXPECT_NEAR(r.normal_force_n, mg, 1e-3 * mg);
+  EXPECT_LT(r.residual_force_n, 1e-3 * mg);
+  for (std::size_t k = 0; k < cl.points.size(); ++k) {
+    const double* f = r.contact_force.data() + 3 * k;
+    EXPECT_GE(f[2], -1e-12);
+    EXPECT_LE(std::hypot(f[0], f[1]), 0.6 * std::sqrt(2.0) * f[2] + 1e-9);  // inside the 4-edge pyramid
+  }
+  // No contacts: the residual is the whole gravity wrench, the joint torques hold the limbs.
+  const auto& air = cd.solve(d.get(), qpos.data(), zero.data(), zero.data(), {});
+  EXPECT_NEAR(air.residual_force_n, mg, 1e-6 * mg);
+  EXPECT_TRUE(air.contact_force.empty());
+}
+
+}  // namespace
+}  // namespace han::validator

@@ -1,0 +1,124 @@
+// Stage 1 of the gate: kinematic checks, contacts, contact-consistent inverse dynamics, foot skate.
+#include "han/validator/stage1.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stage1_internal.h"
+
+namespace han::validator {
+
+std::string KinematicViolation::reason() const {
+  return code + " at frame " + std::to_string(frame) + ": " + detail +
+         (count > 1 ? " (" + std::to_string(count) + " frames)" : "");
+}
+
+namespace {
+
+using stage1::GroupFlags;
+
+// The states the dynamics run on: the raw frames (rate 0) or a resampling, and for each the frame whose
+// contact flags apply.
+struct Samples {
+  StateTrajectory states;
+  std::vector<int> frame;
+};
+
+Result<Samples> id_samples(const Motion& motion, const QposLayout& layout, const mjModel* m, double rate_hz) {
+  const double rate = rate_hz > 0 ? rate_hz : motion.fps;
+  auto s = resample(motion, layout, m, rate);
+  if (!s) return s.error();
+  Samples out{std::move(s).value(), {}};
+  const int last = static_cast<int>(motion.frames.size()) - 1;
+  for (int k = 0; k < out.states.count; ++k)
+    out.frame.push_back(std::min(last, static_cast<int>(std::lround(out.states.time_at(k) * motion.fps))));
+  return out;
+}
+
+void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLayout& contacts,
+                  const Samples& samples, const GroupFlags& flags, const Stage1Config& config, Stage1Result& r) {
+  const mjModel* m = robot.model.get();
+  DataPtr d = make_data(m);
+  ContactDynamics dyn(m, layout, config.dynamics);
+  const double g = std::sqrt(m->opt.gravity[0] * m->opt.gravity[0] + m->opt.gravity[1] * m->opt.gravity[1] +
+                             m->opt.gravity[2] * m->opt.gravity[2]);
+  const double mg = (robot.total_mass > 0 ? robot.total_mass : mj_getTotalmass(m)) * g;
+  const std::size_t nj = layout.joint_dof_adr.size();
+  const int count = samples.states.count;
+  Stage1Series& s = r.series;
+  s.joint_torque.resize(static_cast<std::size_t>(count) * nj);
+  r.peak_torque_ratio.assign(nj, 0.0);
+  std::vector<ContactPoint> active;
+  active.reserve(contacts.points.size());
+  int with_contact = 0;
+  for (int k = 0; k < count; ++k) {
+    const auto& f = flags[static_cast<std::size_t>(samples.frame[static_cast<std::size_t>(k)])];
+    active.clear();
+    for (const ContactPoint& p : contacts.points)
+      if (f[static_cast<std::size_t>(p.group)]) active.push_back(p);
+    with_contact += active.empty() ? 0 : 1;
+    const auto& res = dyn.solve(d.get(), samples.states.qpos_at(k), samples.states.qvel_at(k),
+                                samples.states.qacc_at(k), active);
+    s.time_s.push_back(samples.states.time_at(k));
+    s.root_height_m.push_back(samples.states.qpos_at(k)[layout.root_qpos_adr + 2]);
+    s.contacts.push_back(f);
+    s.residual_g.push_back(res.residual_force_n / mg);
+    s.residual_torque_nm.push_back(res.residual_torque_nm);
+    for (std::size_t j = 0; j < nj; ++j) {
+      s.joint_torque[static_cast<std::size_t>(k) * nj + j] = res.joint_torque[j];
+      const double lim = j < robot.profile.torque_limits.size() ? robot.profile.torque_limits[j] : 0.0;
+      if (lim > 0) r.peak_torque_ratio[j] = std::max(r.peak_torque_ratio[j], std::abs(res.joint_torque[j]) / lim);
+    }
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+  };
+  auto peak = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
+  r.residual_g_mean = mean(s.residual_g);
+  r.residual_g_peak = peak(s.residual_g);
+  r.residual_torque_nm_mean = mean(s.residual_torque_nm);
+  r.residual_torque_nm_peak = peak(s.residual_torque_nm);
+  r.contact_fraction = count > 0 ? static_cast<double>(with_contact) / count : 0.0;
+  for (std::size_t j = 0; j < nj; ++j)
+    if (r.peak_torque_ratio[j] > r.peak_torque_ratio_max) {
+      r.peak_torque_ratio_max = r.peak_torque_ratio[j];
+      r.peak_torque_joint = static_cast<int>(j);
+    }
+}
+
+}  // namespace
+
+Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const Stage1Config& config) {
+  if (motion.joint_count != static_cast<int>(robot.joint_qpos_adr.size()) || motion.frames.size() < 2)
+    return make_error("stage1_joint_count", "the motion's joint count differs from the robot's", "joints");
+  auto layout = qpos_layout(robot);
+  if (!layout) return layout.error();
+  auto contacts = contact_layout(robot);
+  if (!contacts) return contacts.error();
+  const mjModel* m = robot.model.get();
+  Stage1Result r;
+  try {
+    DataPtr d = make_data(m);
+    const auto kin = stage1::frame_kinematics(m, d.get(), *layout, motion, *contacts);
+    stage1::ViolationLog log;
+    stage1::check_joints(m, *layout, motion, config, log);
+    stage1::check_root(motion, config, log);
+    stage1::check_floor(m, kin, *contacts, config, log);
+    r.violations = log.sorted(config.max_violations_listed);
+    for (const auto& v : r.violations) r.reasons.push_back(v.reason());
+    r.kinematic_ok = r.violations.empty();
+    const auto groups = stage1::group_motion(kin, *contacts, motion.fps);
+    r.contacts_from_flags = motion.has_contacts();
+    r.foot_skate_cm_s = stage1::foot_skate_cm_s(groups, stage1::static_contacts(motion, groups, config));
+    auto samples = id_samples(motion, *layout, m, config.id_rate_hz);
+    if (!samples) return samples.error();
+    run_dynamics(robot, *layout, *contacts, *samples, stage1::dynamic_contacts(motion, groups, config), config, r);
+  } catch (const MujocoError& e) {
+    return make_error("mujoco_error", e.what(), "");
+  }
+  return r;
+}
+
+}  // namespace han::validator

@@ -1,0 +1,77 @@
+// Stage 1 contacts: the flags, or inferred from sole height and speed with hysteresis; foot skate φ.
+#include <cmath>
+
+#include "stage1_internal.h"
+
+namespace han::validator::stage1 {
+namespace {
+
+GroupFlags from_flags(const Motion& motion) {
+  GroupFlags out(motion.frames.size());
+  for (std::size_t i = 0; i < motion.frames.size(); ++i) out[i] = *motion.frames[i].contacts;
+  return out;
+}
+
+// Schmitt trigger per group: on below (h_on, v_on), off above (h_off, v_off).
+GroupFlags hysteresis(const GroupMotion& g, double h_on, double h_off, double v_on, double v_off) {
+  GroupFlags out(g.height.size());
+  std::array<bool, kContactGroups> on{};
+  for (std::size_t i = 0; i < g.height.size(); ++i)
+    for (int c = 0; c < kContactGroups; ++c) {
+      const double h = g.height[i][static_cast<std::size_t>(c)], v = g.speed[i][static_cast<std::size_t>(c)];
+      bool& s = on[static_cast<std::size_t>(c)];
+      s = s ? (h < h_off && v < v_off) : (h < h_on && v < v_on);
+      out[i][static_cast<std::size_t>(c)] = s ? 1 : 0;
+    }
+  return out;
+}
+
+}  // namespace
+
+GroupMotion group_motion(const FrameKinematics& k, const ContactLayout& contacts, double fps) {
+  GroupMotion g;
+  const auto n = static_cast<std::size_t>(k.frames);
+  g.height.resize(n);
+  g.speed.resize(n);
+  for (int f = 0; f < k.frames; ++f) {
+    const int a = f > 0 ? f - 1 : f, b = f + 1 < k.frames ? f + 1 : f;
+    const double dt = (b - a) / fps;
+    for (int c = 0; c < kContactGroups; ++c) {
+      const auto& pts = contacts.group_points[static_cast<std::size_t>(c)];
+      double lo = INFINITY, speed = 0;
+      for (int p : pts) {
+        lo = std::min(lo, k.sole_at(f, p)[2]);
+        const double* pa = k.sole_at(a, p);
+        const double* pb = k.sole_at(b, p);
+        speed += dt > 0 ? std::hypot(pb[0] - pa[0], pb[1] - pa[1]) / dt : 0.0;
+      }
+      g.height[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = lo;
+      g.speed[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = pts.empty() ? 0.0 : speed / pts.size();
+    }
+  }
+  return g;
+}
+
+GroupFlags dynamic_contacts(const Motion& motion, const GroupMotion& g, const Stage1Config& c) {
+  if (motion.has_contacts()) return from_flags(motion);
+  return hysteresis(g, c.contact_height_on_m, c.contact_height_off_m, c.contact_speed_on_m_s, c.contact_speed_off_m_s);
+}
+
+GroupFlags static_contacts(const Motion& motion, const GroupMotion& g, const Stage1Config& c) {
+  if (motion.has_contacts()) return from_flags(motion);
+  return hysteresis(g, c.contact_height_on_m, c.contact_height_off_m, INFINITY, INFINITY);
+}
+
+double foot_skate_cm_s(const GroupMotion& g, const GroupFlags& in_contact) {
+  double sum = 0;
+  long n = 0;
+  for (std::size_t i = 0; i < in_contact.size(); ++i)
+    for (std::size_t c = 0; c < kContactGroups; ++c)
+      if (in_contact[i][c]) {
+        sum += g.speed[i][c];
+        ++n;
+      }
+  return n > 0 ? 100.0 * sum / static_cast<double>(n) : 0.0;
+}
+
+}  // namespace han::validator::stage1
