@@ -5,11 +5,10 @@
 namespace han::registry::episodes {
 
 namespace {
-constexpr const char* kColumns =
-    "SELECT episode_hash, contributor, task_id, quality_bps, survived, tracked_ms, mpjpe_um, foot_skate_um_s, "
-    "residual_bps, assist_bps, band, validator_id, timestamp, digest, signatures, log_index FROM attestations ";
+const std::string kColumns = std::string("SELECT ") + kAttestationFields + " FROM attestations a ";
+}  // namespace
 
-StoredAttestation row(const sql::Stmt& st) {
+StoredAttestation attestation_row(const sql::Stmt& st) {
   StoredAttestation s;
   auto& a = s.attestation;
   a.episode_hash = st.b32(0);
@@ -31,21 +30,23 @@ StoredAttestation row(const sql::Stmt& st) {
   return s;
 }
 
+namespace {
+
 std::optional<StoredAttestation> one(sql::Stmt& st) {
   if (!st.step()) return std::nullopt;
-  auto s = row(st);
+  auto s = attestation_row(st);
   st.reset();
   return s;
 }
 }  // namespace
 
 std::optional<StoredAttestation> find(sql::Db& db, const Bytes32& episode_hash) {
-  static const std::string q = std::string(kColumns) + "WHERE episode_hash = ?1";
+  static const std::string q = std::string(kColumns) + "WHERE a.episode_hash = ?1";
   return one(db.q(q.c_str(), episode_hash));
 }
 
 std::optional<StoredAttestation> at_index(sql::Db& db, std::uint64_t log_index) {
-  static const std::string q = std::string(kColumns) + "WHERE log_index = ?1";
+  static const std::string q = std::string(kColumns) + "WHERE a.log_index = ?1";
   return one(db.q(q.c_str(), log_index));
 }
 

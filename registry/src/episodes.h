@@ -8,6 +8,13 @@
 
 namespace han::registry::episodes {
 
+/// The attestation columns of table `attestations a`, in the order attestation_row() reads them (0..15).
+inline constexpr const char* kAttestationFields =
+    "a.episode_hash, a.contributor, a.task_id, a.quality_bps, a.survived, a.tracked_ms, a.mpjpe_um, "
+    "a.foot_skate_um_s, a.residual_bps, a.assist_bps, a.band, a.validator_id, a.timestamp, a.digest, a.signatures, "
+    "a.log_index";
+StoredAttestation attestation_row(const sql::Stmt& st);
+
 std::optional<StoredAttestation> find(sql::Db& db, const Bytes32& episode_hash);
 std::optional<StoredAttestation> at_index(sql::Db& db, std::uint64_t log_index);
 /// Inserts an episodes row; returns its id.

@@ -1,0 +1,50 @@
+// Crash-test writer: appends accepted episodes (with some credit purchases, veHAN events and
+// checkpoints in between) in a loop, and after each committed append writes "index episodeHash\n" to the
+// acknowledgement file in one write(). The crash test kills it with SIGKILL at random moments.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include "registry_fixture.h"
+
+using namespace han;
+using namespace han::registry;
+using namespace han::registry::testing;
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: registry_crash_child DB ACKFILE\n");
+    return 2;
+  }
+  const RegistryConfig cfg = test_config();
+  auto reg = Registry::open(argv[1], cfg);
+  if (!reg) {
+    std::fprintf(stderr, "open: %s\n", reg.error().code.c_str());
+    return 1;
+  }
+  const int ack = ::open(argv[2], O_WRONLY | O_CREAT | O_APPEND, 0600);
+  if (ack < 0) return 1;
+  const auto oracle = key_from_seed("oracle");
+  const Address contributor = key_from_seed("crash contributor").address();
+  auto signer = [&](const Bytes32& d) -> Result<std::vector<Signature>> { return std::vector<Signature>{sign_digest(oracle, d)}; };
+  for (std::uint64_t i = (*reg)->log_size().value();; ++i) {
+    const std::uint64_t t = kTge + i * 600;
+    if (i % 5 == 0) (void)(*reg)->purchase_credits({"p" + std::to_string(i), contributor, uint256("1000000000000000000"), t});
+    if (i % 40 == 0) {
+      (void)(*reg)->apply_ve_event({"v" + std::to_string(i), VeEvent::Op::create, contributor, uint256(1000 + i), t + 30 * 86400, t});
+    }
+    auto out = (*reg)->accept_episode(make_request(i, oracle, cfg.domain, contributor, t));
+    if (!out) {
+      std::fprintf(stderr, "accept %llu: %s %s\n", static_cast<unsigned long long>(i), out.error().code.c_str(),
+                   out.error().detail.c_str());
+      return 1;
+    }
+    if (!out->duplicate) {
+      const std::string line = std::to_string(out->stored.log_index) + " " + out->stored.attestation.episode_hash.hex() + "\n";
+      if (::write(ack, line.data(), line.size()) != static_cast<ssize_t>(line.size())) return 1;
+    }
+    if (i % 10 == 9) (void)(*reg)->make_checkpoint(t, signer);
+  }
+}

@@ -1,0 +1,84 @@
+// Several threads append (accept) while others read roots and proofs: every proof a reader gets verifies
+// against the root it read at that size, all appends land exactly once, and the checker passes.
+#include <sqlite3.h>
+
+#include <atomic>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "han/registry/integrity.h"
+#include "han/registry/merkle.h"
+#include "registry_fixture.h"
+
+using namespace han;
+using namespace han::registry;
+using namespace han::registry::testing;
+
+TEST(Concurrency, WritersAndReadersAgree) {
+  TempDir dir;
+  const RegistryConfig cfg = test_config();
+  auto reg = Registry::open(dir.file("r.db"), cfg, {5000, false}).value();
+  constexpr int kWriters = 3, kPerWriter = 40, kReaders = 3;
+  std::atomic<int> failures{0}, proofs{0};
+  std::atomic<bool> done{false};
+  std::vector<std::thread> threads;
+  for (int w = 0; w < kWriters; ++w) {
+    threads.emplace_back([&, w] {
+      const auto oracle = key_from_seed("oracle");
+      const Address contributor = key_from_seed("c" + std::to_string(w)).address();
+      for (int i = 0; i < kPerWriter; ++i) {
+        // Two writers share half their episodes: the duplicate must be recorded once.
+        const std::uint64_t n = static_cast<std::uint64_t>(i % 2 == 0 ? i : w * 1000 + i);
+        auto out = reg->accept_episode(make_request(n, oracle, cfg.domain, contributor, kTge + 100));
+        if (!out) ++failures;
+      }
+    });
+  }
+  for (int r = 0; r < kReaders; ++r) {
+    threads.emplace_back([&] {
+      while (!done) {
+        auto size = reg->log_size();
+        if (!size) {
+          ++failures;
+          continue;
+        }
+        if (*size == 0) continue;
+        auto root = reg->log_root(*size);
+        auto p = reg->inclusion_proof(*size / 2, *size);
+        if (!root || !p ||
+            !merkle::verify_inclusion(p->index, p->tree_size, p->leaf_hash.view(), merkle::to_bytes(p->proof), root->view())) {
+          ++failures;
+        }
+        ++proofs;
+      }
+    });
+  }
+  for (int w = 0; w < kWriters; ++w) threads[static_cast<std::size_t>(w)].join();
+  done = true;
+  for (std::size_t i = kWriters; i < threads.size(); ++i) threads[i].join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_GT(proofs.load(), 0);
+  // 20 shared even episodes + 3 × 20 distinct odd ones.
+  EXPECT_EQ(reg->log_size().value(), 20u + 3u * 20u);
+  reg.reset();
+  const auto report = check_integrity(dir.file("r.db")).value();
+  EXPECT_TRUE(report.ok()) << report.failures.front();
+}
+
+// A second process-like writer (another connection) holding the write lock makes us wait a bounded time,
+// then fail with db_busy: never a silent drop.
+TEST(Concurrency, BusyBeyondTheBoundIsAnError) {
+  TempDir dir;
+  const RegistryConfig cfg = test_config();
+  auto a = Registry::open(dir.file("r.db"), cfg, {50, false}).value();
+  sqlite3* other = nullptr;
+  ASSERT_EQ(sqlite3_open(dir.file("r.db").c_str(), &other), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(other, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
+  const auto out = a->accept_episode(make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge));
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error().code, "db_busy");
+  sqlite3_exec(other, "ROLLBACK", nullptr, nullptr, nullptr);
+  sqlite3_close(other);
+  EXPECT_TRUE(a->accept_episode(make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge)).ok());
+}

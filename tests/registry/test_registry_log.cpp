@@ -1,0 +1,147 @@
+// The log in the database: accepted episodes become leaves; roots and proofs at past sizes match the
+// reference; checkpoints are signed once per size; the signing record refuses a second digest; a
+// duplicate or a failing acceptance records nothing new.
+#include <gtest/gtest.h>
+
+#include "han/registry/integrity.h"
+#include "han/registry/merkle.h"
+#include "registry_fixture.h"
+
+using namespace han;
+using namespace han::registry;
+using namespace han::registry::testing;
+
+namespace {
+
+struct LogTest : ::testing::Test {
+  TempDir dir;
+  RegistryConfig cfg = test_config();
+  PrivateKey oracle = key_from_seed("oracle");
+  Address contributor = key_from_seed("contributor").address();
+  std::unique_ptr<Registry> reg = Registry::open(dir.file("r.db"), cfg, {5000, false}).value();
+
+  Signer signer() {
+    return [this](const Bytes32& d) -> Result<std::vector<Signature>> { return std::vector<Signature>{sign_digest(oracle, d)}; };
+  }
+  AcceptOutcome accept(std::uint64_t i, std::uint64_t t = kTge + 1000) {
+    return reg->accept_episode(make_request(i, oracle, cfg.domain, contributor, t)).value();
+  }
+};
+
+}  // namespace
+
+TEST_F(LogTest, RootsAndProofsAtPastSizesMatchReference) {
+  std::vector<Bytes32> leaves;
+  for (std::uint64_t i = 0; i < 70; ++i) {
+    const auto out = accept(i);
+    EXPECT_EQ(out.stored.log_index, i);
+    leaves.push_back(merkle::leaf_hash(out.stored.digest.view()));
+  }
+  EXPECT_EQ(reg->log_size().value(), 70u);
+  EXPECT_EQ(reg->log_root(0).value(), merkle::empty_root());
+  for (std::uint64_t n : {1u, 2u, 5u, 32u, 33u, 69u, 70u}) {
+    const Bytes32 root = rfc::mth(leaves, 0, n);
+    EXPECT_EQ(reg->log_root(n).value(), root);
+    for (std::uint64_t i : {std::uint64_t{0}, n / 2, n - 1}) {
+      const auto p = reg->inclusion_proof(i, n).value();
+      EXPECT_TRUE(merkle::verify_inclusion(i, n, p.leaf_hash.view(), merkle::to_bytes(p.proof), root.view()).ok());
+    }
+    for (std::uint64_t m : {std::uint64_t{1}, (n + 1) / 2, n}) {
+      const auto c = reg->consistency_proof(m, n).value();
+      EXPECT_TRUE(merkle::verify_consistency(m, n, merkle::to_bytes(c), rfc::mth(leaves, 0, m).view(), root.view()).ok());
+    }
+  }
+  EXPECT_EQ(reg->log_root(71).error().code, "size_out_of_range");
+  EXPECT_EQ(reg->inclusion_proof(70).error().code, "index_out_of_range");
+  EXPECT_EQ(reg->consistency_proof(0, 5).error().code, "invalid_sizes");
+  EXPECT_EQ(reg->log_entries(68, 10).value().size(), 2u);
+}
+
+TEST_F(LogTest, DuplicateReturnsStoredAttestationAndRecordsNothing) {
+  const auto first = accept(1);
+  // Same episodeHash again, even signed at another time: the stored attestation comes back.
+  const auto again = reg->accept_episode(make_request(1, oracle, cfg.domain, contributor, kTge + 5000)).value();
+  EXPECT_TRUE(again.duplicate);
+  EXPECT_EQ(again.stored.digest, first.stored.digest);
+  EXPECT_EQ(again.stored.signatures, first.stored.signatures);
+  EXPECT_EQ(reg->log_size().value(), 1u);
+  EXPECT_EQ(reg->eligibility(contributor).value().size(), 1u);
+  EXPECT_EQ(reg->capacity(contributor, kTge + 1000).value().used, 1u);
+}
+
+TEST_F(LogTest, SigningRecordRefusesSecondDigestAndAcceptanceLeavesNoTrace) {
+  const auto req = make_request(7, oracle, cfg.domain, contributor, kTge + 1000);
+  const Bytes32 other = keccak256(std::string_view("another digest"));
+  const auto sig = sign_digest(oracle, other);
+  ASSERT_TRUE(reg->record_signature(SigningKind::attestation, req.attestation.episode_hash.view(), other, {sig}).ok());
+  // The same digest again returns what is stored.
+  EXPECT_EQ(reg->record_signature(SigningKind::attestation, req.attestation.episode_hash.view(), other, {}).value(),
+            std::vector<Signature>{sig});
+  const auto refused = reg->accept_episode(req);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().code, "signing_conflict");
+  EXPECT_EQ(reg->log_size().value(), 0u);
+  EXPECT_EQ(reg->capacity(contributor, kTge + 1000).value().used, 0u);
+  EXPECT_FALSE(reg->find_attestation(req.attestation.episode_hash).value().has_value());
+  EXPECT_TRUE(reg->eligibility(contributor).value().empty());
+}
+
+TEST_F(LogTest, CheckpointsOncePerSize) {
+  accept(0);
+  accept(1);
+  int calls = 0;
+  auto counting = [&](const Bytes32& d) -> Result<std::vector<Signature>> {
+    ++calls;
+    return std::vector<Signature>{sign_digest(oracle, d)};
+  };
+  const auto c1 = reg->make_checkpoint(kTge + 2000, counting).value();
+  EXPECT_EQ(c1.checkpoint.tree_size, 2u);
+  EXPECT_EQ(c1.checkpoint.root_hash, reg->log_root().value());
+  EXPECT_EQ(c1.digest, eip712::digest(c1.checkpoint, cfg.domain));
+  EXPECT_EQ(recover_signer(c1.digest, c1.signatures.at(0)).value(), oracle.address());
+  // Same size later: the stored checkpoint, unsigned again.
+  const auto c2 = reg->make_checkpoint(kTge + 9000, counting).value();
+  EXPECT_EQ(c2.checkpoint.timestamp, c1.checkpoint.timestamp);
+  EXPECT_EQ(calls, 1);
+  accept(2);
+  const auto c3 = reg->make_checkpoint(kTge + 9000, counting).value();
+  EXPECT_EQ(c3.checkpoint.tree_size, 3u);
+  EXPECT_EQ(reg->checkpoints().value().size(), 2u);
+  EXPECT_EQ(reg->latest_checkpoint().value()->checkpoint.tree_size, 3u);
+  // A failing signer leaves no checkpoint behind.
+  accept(3);
+  auto failing = [](const Bytes32&) -> Result<std::vector<Signature>> { return make_error("keystore_locked", "no key"); };
+  EXPECT_EQ(reg->make_checkpoint(kTge + 9500, failing).error().code, "keystore_locked");
+  EXPECT_FALSE(reg->checkpoint_at(4).value().has_value());
+  reg.reset();
+  const auto report = check_integrity(dir.file("r.db")).value();
+  EXPECT_TRUE(report.ok()) << report.failures.front();
+}
+
+TEST_F(LogTest, RejectionLeavesOnlyItsRecord) {
+  RejectRequest r;
+  r.episode_hash = keccak256(std::string_view("bad"));
+  r.contributor = contributor;
+  r.band = 0;
+  r.reasons = {"fell"};
+  r.recorded_at = kTge + 10;
+  ASSERT_TRUE(reg->record_rejection(r).ok());
+  EXPECT_EQ(reg->log_size().value(), 0u);
+  EXPECT_FALSE(reg->find_attestation(r.episode_hash).value().has_value());
+  r.reasons.clear();
+  EXPECT_EQ(reg->record_rejection(r).error().code, "missing_reasons");
+  auto bad = make_request(9, oracle, cfg.domain, contributor, kTge + 1000);
+  bad.attestation.band = 0;
+  EXPECT_EQ(reg->accept_episode(bad).error().code, "invalid_band");
+}
+
+TEST_F(LogTest, DomainIsPinned) {
+  reg.reset();
+  RegistryConfig other = cfg;
+  other.domain.chain_id = 1;
+  EXPECT_EQ(Registry::open(dir.file("r.db"), other).error().code, "domain_mismatch");
+  EXPECT_TRUE(Registry::open(dir.file("r.db"), cfg).ok());
+  auto ro = Registry::open_read_only(dir.file("r.db")).value();
+  EXPECT_EQ(ro->config().domain.chain_id, cfg.domain.chain_id);
+  EXPECT_EQ(ro->log_size().value(), 0u);
+}
