@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "han/validator/motion_io.h"
 #include "han/validator/zoo.h"
 
 namespace han::validator {
@@ -160,6 +161,29 @@ TEST(Zoo, CatalogueHasEveryFeasibleMotionAndEveryFakeKind) {
     EXPECT_FALSE(z.description.empty());
   }
   for (const auto& z : zoo()) EXPECT_EQ(z.invalid_input, z.name == "walk_0.5_nan") << z.name;
+}
+
+TEST(Zoo, EveryMotionButTheNanOneMeetsTheReaderInvariants) {
+  MotionLimits limits;
+  for (const auto& z : zoo()) {
+    auto v = validate_motion(z.motion, limits);
+    EXPECT_EQ(v.ok(), !z.invalid_input) << z.name;
+    if (v.ok()) {
+      EXPECT_TRUE(bit_identical(*v, z.motion)) << z.name;
+    }
+  }
+}
+
+TEST(Zoo, FilesRoundTripAndTheNanFakeIsRefusedByTheReaders) {
+  MotionLimits limits;
+  auto csv = parse_motion_csv(write_motion_csv(entry("walk_0.5").motion), kZooFps, limits);
+  ASSERT_TRUE(csv.ok()) << csv.error().code;
+  EXPECT_TRUE(bit_identical(*csv, entry("walk_0.5").motion));
+  const Motion& nan = entry("walk_0.5_nan").motion;
+  auto from_csv = parse_motion_csv(write_motion_csv(nan), kZooFps, limits);
+  ASSERT_FALSE(from_csv.ok());
+  EXPECT_EQ(from_csv.error().code, "motion_non_finite");
+  EXPECT_FALSE(parse_motion_json(write_motion_json(nan), limits).ok());
 }
 
 TEST(Zoo, UnknownFeasibleNameIsAnError) {

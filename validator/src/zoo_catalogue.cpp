@@ -2,6 +2,7 @@
 #include <functional>
 #include <map>
 
+#include "han/validator/motion_io.h"
 #include "han/validator/zoo.h"
 #include "zoo_body.h"
 #include "zoo_feasible.h"
@@ -48,6 +49,14 @@ const Feasible* find_feasible(const std::string& name) {
   return nullptr;
 }
 
+// The Motion invariants (SPEC §4.1) that the readers enforce hold for every zoo motion but the NaN one.
+Result<Motion> checked(const Robot& robot, Result<Motion> m) {
+  if (!m) return m;
+  MotionLimits limits;
+  limits.expected_joints = static_cast<int>(robot.profile.joints.size());
+  return validate_motion(std::move(m.value()), limits);
+}
+
 ZooMotion fake(std::string name, const std::string& source, std::string description, Motion motion) {
   return ZooMotion{std::move(name), false, std::move(description), std::move(motion), source, false};
 }
@@ -65,7 +74,7 @@ Result<Motion> make_feasible(const Robot& robot, const std::string& name, double
   if (f == nullptr) return make_error("zoo_unknown_motion", "no feasible zoo motion " + name, "name");
   auto body = zoo::make_zoo_body(robot);
   if (!body) return body.error();
-  return f->build(*body, duration_s > 0 ? duration_s : kZooDefaultDurationS);
+  return checked(robot, f->build(*body, duration_s > 0 ? duration_s : kZooDefaultDurationS));
 }
 
 Result<std::vector<ZooMotion>> make_zoo(const Robot& robot) {
@@ -111,6 +120,11 @@ Result<std::vector<ZooMotion>> make_zoo(const Robot& robot) {
   zoo.push_back(fake("stand_knee_hyperextension", "stand", "both knees 0.5 rad beyond their lower limit for 2 s from 3 s",
                      std::move(hyper.value())));
   zoo.push_back(fake("stand_upside_down", "stand", "root rotated 180° about x", make_upside_down(stand)));
+  for (auto& z : zoo) {
+    auto valid = checked(robot, z.motion);
+    if (!valid) return make_error(valid.error().code, z.name + ": " + valid.error().detail, valid.error().field);
+    z.motion = std::move(valid.value());
+  }
   ZooMotion nan = fake("walk_0.5_nan", "walk_0.5", "a NaN root height in frame 150 (a reader must refuse it)",
                        make_nan_frame(walk, 150, 2));
   nan.invalid_input = true;
