@@ -16,8 +16,8 @@
 namespace han::validator {
 
 struct TrackerConfig {
-  double kp_per_limit = 4.0;       ///< joint stiffness, N·m/rad per N·m of torque limit
-  double damping_ratio = 1.0;      ///< joint damping relative to critical (using each dof's inertia)
+  double kp_per_limit = 8.0;       ///< joint stiffness, N·m/rad per N·m of torque limit
+  double damping_ratio = 0.3;      ///< joint damping relative to critical (using each dof's inertia)
   double feedforward_gain = 1.0;   ///< scale on the contact-consistent feedforward torques (0 = none)
   double pd_rate_hz = 500;         ///< joint PD rate (= physics rate; timestep 1/pd_rate_hz)
   double outer_rate_hz = 50;       ///< assist wrench and balance terms updated at this rate

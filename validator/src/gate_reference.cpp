@@ -1,0 +1,77 @@
+#include "gate_reference.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "han/validator/contact_dynamics.h"
+#include "han/validator/resample.h"
+#include "tracker_assist.h"
+
+namespace han::validator {
+namespace {
+
+// Stage 1's contact groups at time t (its series is sampled uniformly from t = 0).
+std::array<std::uint8_t, 4> contacts_at(const Stage1Series& s, double t) {
+  if (s.contacts.empty()) return {0, 0, 0, 0};
+  const double step = s.time_s.size() > 1 ? s.time_s[1] - s.time_s[0] : 1.0;
+  const long i = std::lround(t / step);
+  return s.contacts[static_cast<std::size_t>(std::clamp<long>(i, 0, static_cast<long>(s.contacts.size()) - 1))];
+}
+
+void fill_feedforward(const Robot& robot, const mjModel* m, const QposLayout& layout, const ContactLayout& cl,
+                      const Stage1Config& s1, TrackingReference& ref, mjData* d) {
+  ContactDynamics dyn(m, layout, s1.dynamics);
+  ref.feedforward.assign(static_cast<std::size_t>(ref.samples()) * m->nu, 0.0);
+  std::vector<ContactPoint> active;
+  for (int k = 0; k < ref.samples(); ++k) {
+    active.clear();
+    const auto& flags = ref.contacts[static_cast<std::size_t>(k)];
+    for (int g = 0; g < kContactGroups; ++g) {
+      if (flags[static_cast<std::size_t>(g)] == 0) continue;
+      for (int p : cl.group_points[static_cast<std::size_t>(g)]) active.push_back(cl.points[static_cast<std::size_t>(p)]);
+    }
+    const ContactDynamicsResult& r = dyn.solve(d, ref.qpos_at(k), ref.qvel_at(k), ref.qacc_at(k), active);
+    double* ff = ref.feedforward.data() + static_cast<std::size_t>(k) * m->nu;
+    for (std::size_t j = 0; j < r.joint_torque.size(); ++j) ff[robot.actuator_ids[j]] = r.joint_torque[j];
+  }
+}
+
+void fill_com(const mjModel* m, TrackingReference& ref, mjData* d) {
+  ref.com.resize(static_cast<std::size_t>(ref.samples()) * 3);
+  ref.com_vel.resize(ref.com.size());
+  for (int k = 0; k < ref.samples(); ++k) {
+    mju_copy(d->qpos, ref.qpos_at(k), m->nq);
+    mju_copy(d->qvel, ref.qvel_at(k), m->nv);
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_comVel(m, d);
+    whole_body_com(m, d, ref.com.data() + 3 * k, ref.com_vel.data() + 3 * k);
+  }
+}
+
+}  // namespace
+
+Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjModel* m, const Motion& motion,
+                                                   const Stage1Result& stage1, const Stage1Config& s1config) {
+  auto layout = qpos_layout(robot);
+  if (!layout) return layout.error();
+  auto traj = resample(motion, *layout, m, 1.0 / m->opt.timestep);
+  if (!traj) return traj.error();
+  auto cl = contact_layout(robot);
+  if (!cl) return cl.error();
+  TrackingReference ref;
+  ref.dt = m->opt.timestep;
+  ref.nq = m->nq;
+  ref.nv = m->nv;
+  ref.nu = m->nu;
+  ref.qpos = std::move(traj->qpos);
+  ref.qvel = std::move(traj->qvel);
+  ref.qacc = std::move(traj->qacc);
+  for (int k = 0; k < ref.samples(); ++k) ref.contacts.push_back(contacts_at(stage1.series, k * ref.dt));
+  DataPtr d = make_data(m);
+  fill_feedforward(robot, m, *layout, *cl, s1config, ref, d.get());
+  fill_com(m, ref, d.get());
+  return ref;
+}
+
+}  // namespace han::validator

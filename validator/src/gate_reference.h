@@ -1,0 +1,17 @@
+// Builds the TrackingReference the controller follows: the motion resampled to the control rate, the
+// reference contacts (from stage 1), the contact-consistent feedforward torques and the whole-body CoM.
+#pragma once
+
+#include "han/eip712/result.h"
+#include "han/validator/controller.h"
+#include "han/validator/motion.h"
+#include "han/validator/robot.h"
+#include "han/validator/stage1.h"
+
+namespace han::validator {
+
+/// `m` is the gate's model (its timestep is the control period). `stage1` supplies the contacts.
+Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjModel* m, const Motion& motion,
+                                                   const Stage1Result& stage1, const Stage1Config& s1config);
+
+}  // namespace han::validator
