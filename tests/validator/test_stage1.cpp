@@ -7,6 +7,7 @@
 #include "han/validator/contact_dynamics.h"
 #include "han/validator/motion_io.h"
 #include "han/validator/stage1.h"
+#include "han/validator/zoo.h"
 #include "test_motion_util.h"
 
 namespace han::validator {
@@ -93,6 +94,22 @@ TEST_F(Stage1, FloatingRootNeedsTheWholeGravityWrench) {
   }
   EXPECT_GT(r.residual_g_mean, 0.25);
   EXPECT_GT(r.residual_g_peak, 1.0);
+}
+
+TEST_F(Stage1, FlagsClaimingContactInTheAirDoNotHoldTheRobotUp) {
+  // The floating fake keeps the reference's flags (all feet "in contact") while the feet are 0.3 m up.
+  const Motion m = standing(3.0, [](MotionFrame& f, double t) {
+    f.root_pos[2] += 0.3 * smoothstep((t - 0.75) / 0.25) * (1 - smoothstep((t - 2.0) / 0.25));
+    f.contacts = std::array<std::uint8_t, 4>{1, 1, 1, 1};
+  });
+  const Stage1Result r = run(m);
+  EXPECT_TRUE(r.contacts_from_flags);
+  for (std::size_t k = 0; k < r.series.time_s.size(); ++k)
+    if (r.series.time_s[k] > 1.1 && r.series.time_s[k] < 1.9) {
+      EXPECT_NEAR(r.series.residual_g[k], 1.0, 0.02);
+    }
+  EXPECT_GT(r.residual_g_window_peak, 0.95);  // a sustained second of hovering
+  EXPECT_LT(r.residual_g_window_peak, r.residual_g_peak);
 }
 
 TEST_F(Stage1, BallisticFlightNeedsNoWrench) {
@@ -203,6 +220,21 @@ TEST_F(Stage1, WrongJointCountIsAnError) {
   auto r = run_stage1(robot(), m);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, "stage1_joint_count");
+}
+
+TEST_F(Stage1, FeasibleZooWalkHasSmallResidualAndNoSkateWithOrWithoutFlags) {
+  auto walk = make_feasible(robot(), "walk_0.5");
+  ASSERT_TRUE(walk.ok()) << walk.error().code;
+  Motion bare = *walk;
+  for (auto& f : bare.frames) f.contacts.reset();
+  for (const Motion* m : {&*walk, &bare}) {
+    const Stage1Result r = run(*m);
+    EXPECT_TRUE(r.kinematic_ok) << all(r);
+    EXPECT_LT(r.residual_g_mean, 0.05);
+    EXPECT_LT(r.residual_g_window_peak, 0.1);
+    EXPECT_LT(r.foot_skate_cm_s, 1.0);  // the swing foot skimming the floor is not skate
+    EXPECT_LT(r.peak_torque_ratio_max, 1.2);
+  }
 }
 
 // Contact dynamics alone: the nominal standing pose on both feet.

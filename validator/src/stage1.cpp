@@ -35,6 +35,19 @@ Result<Samples> id_samples(const Motion& motion, const QposLayout& layout, const
   return out;
 }
 
+// Max of the running mean over `window` samples (the whole series when shorter).
+double window_peak(const std::vector<double>& v, double window) {
+  const std::size_t w = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(window)), 1, std::max<std::size_t>(v.size(), 1));
+  if (v.empty()) return 0.0;
+  double sum = 0, best = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    sum += v[i];
+    if (i >= w) sum -= v[i - w];
+    if (i + 1 >= w) best = std::max(best, sum / static_cast<double>(w));
+  }
+  return best;
+}
+
 void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLayout& contacts,
                   const Samples& samples, const GroupFlags& flags, const Stage1Config& config, Stage1Result& r) {
   const mjModel* m = robot.model.get();
@@ -78,6 +91,7 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
   auto peak = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
   r.residual_g_mean = mean(s.residual_g);
   r.residual_g_peak = peak(s.residual_g);
+  r.residual_g_window_peak = window_peak(s.residual_g, config.residual_window_s * samples.states.rate_hz);
   r.residual_torque_nm_mean = mean(s.residual_torque_nm);
   r.residual_torque_nm_peak = peak(s.residual_torque_nm);
   r.contact_fraction = count > 0 ? static_cast<double>(with_contact) / count : 0.0;

@@ -26,6 +26,30 @@ GroupFlags hysteresis(const GroupMotion& g, double h_on, double h_off, double v_
   return out;
 }
 
+// A group stays set only where it is set in every frame within ±margin (runs touching the motion's ends
+// are not eroded there: the reference may start or end planted).
+GroupFlags erode(const GroupFlags& in, int margin) {
+  if (margin <= 0) return in;
+  const int n = static_cast<int>(in.size());
+  GroupFlags out(in.size());
+  for (std::size_t c = 0; c < kContactGroups; ++c) {
+    int i = 0;
+    while (i < n) {
+      if (!in[static_cast<std::size_t>(i)][c]) {
+        ++i;
+        continue;
+      }
+      int end = i;  // the run is [i, end]
+      while (end + 1 < n && in[static_cast<std::size_t>(end + 1)][c]) ++end;
+      const int lo = i == 0 ? 0 : i + margin;
+      const int hi = end == n - 1 ? end : end - margin;
+      for (int k = lo; k <= hi; ++k) out[static_cast<std::size_t>(k)][c] = 1;
+      i = end + 1;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 GroupMotion group_motion(const FrameKinematics& k, const ContactLayout& contacts, double fps) {
@@ -33,6 +57,7 @@ GroupMotion group_motion(const FrameKinematics& k, const ContactLayout& contacts
   const auto n = static_cast<std::size_t>(k.frames);
   g.height.resize(n);
   g.speed.resize(n);
+  g.points.resize(n);
   for (int f = 0; f < k.frames; ++f) {
     const int a = f > 0 ? f - 1 : f, b = f + 1 < k.frames ? f + 1 : f;
     const double dt = (b - a) / fps;
@@ -47,30 +72,40 @@ GroupMotion group_motion(const FrameKinematics& k, const ContactLayout& contacts
       }
       g.height[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = lo;
       g.speed[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = pts.empty() ? 0.0 : speed / pts.size();
+      g.points[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = static_cast<int>(pts.size());
     }
   }
   return g;
 }
 
 GroupFlags dynamic_contacts(const Motion& motion, const GroupMotion& g, const Stage1Config& c) {
-  if (motion.has_contacts()) return from_flags(motion);
-  return hysteresis(g, c.contact_height_on_m, c.contact_height_off_m, c.contact_speed_on_m_s, c.contact_speed_off_m_s);
+  if (!motion.has_contacts())
+    return hysteresis(g, c.contact_height_on_m, c.contact_height_off_m, c.contact_speed_on_m_s, c.contact_speed_off_m_s);
+  GroupFlags f = from_flags(motion);
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (std::size_t k = 0; k < kContactGroups; ++k)
+      if (g.height[i][k] > c.contact_flag_max_height_m) f[i][k] = 0;
+  return f;
 }
 
 GroupFlags static_contacts(const Motion& motion, const GroupMotion& g, const Stage1Config& c) {
   if (motion.has_contacts()) return from_flags(motion);
-  return hysteresis(g, c.contact_height_on_m, c.contact_height_off_m, INFINITY, INFINITY);
+  return erode(hysteresis(g, c.contact_height_on_m, c.contact_height_off_m, INFINITY, INFINITY),
+               static_cast<int>(std::lround(c.static_contact_margin_s * motion.fps)));
 }
 
 double foot_skate_cm_s(const GroupMotion& g, const GroupFlags& in_contact) {
   double sum = 0;
   long n = 0;
   for (std::size_t i = 0; i < in_contact.size(); ++i)
-    for (std::size_t c = 0; c < kContactGroups; ++c)
-      if (in_contact[i][c]) {
-        sum += g.speed[i][c];
-        ++n;
-      }
+    for (std::size_t heel : {std::size_t{kLeftHeel}, std::size_t{kRightHeel}}) {
+      const std::size_t toe = heel + 1;
+      if (!in_contact[i][heel] || !in_contact[i][toe]) continue;
+      const double np = g.points[i][heel] + g.points[i][toe];
+      if (np <= 0) continue;
+      sum += (g.speed[i][heel] * g.points[i][heel] + g.speed[i][toe] * g.points[i][toe]) / np;
+      ++n;
+    }
   return n > 0 ? 100.0 * sum / static_cast<double>(n) : 0.0;
 }
 

@@ -48,14 +48,17 @@ using GroupFlags = std::vector<std::array<std::uint8_t, kContactGroups>>;
 struct GroupMotion {
   std::vector<std::array<double, kContactGroups>> height;
   std::vector<std::array<double, kContactGroups>> speed;
+  std::vector<std::array<int, kContactGroups>> points;  ///< points per group (same every frame)
 };
 GroupMotion group_motion(const FrameKinematics& k, const ContactLayout& contacts, double fps);
 
-/// Contacts for the dynamics: the flags, or inferred from height and speed with hysteresis.
+/// Contacts for the dynamics: the flags (while the group is low), or inferred from height and speed with
+/// hysteresis.
 GroupFlags dynamic_contacts(const Motion& motion, const GroupMotion& g, const Stage1Config& c);
 /// Static contact for φ: the flags, or height alone with hysteresis.
 GroupFlags static_contacts(const Motion& motion, const GroupMotion& g, const Stage1Config& c);
-/// φ in cm/s: mean group speed over the (group, frame) pairs in static contact; 0 when there are none.
+/// φ in cm/s: mean foot speed (its points' mean horizontal speed) over the (foot, frame) pairs where both
+/// groups of the foot are in static contact; 0 when there are none.
 double foot_skate_cm_s(const GroupMotion& g, const GroupFlags& in_contact);
 
 }  // namespace han::validator::stage1

@@ -36,12 +36,20 @@ struct Stage1Config {
   double contact_height_off_m = 0.05;
   double contact_speed_on_m_s = 0.8;
   double contact_speed_off_m_s = 1.2;
-  // Foot skate φ: frames of static contact are those where the group is in contact by the flags, or by
-  // height alone (same hysteresis, speed ignored — a planted foot that slides must count).
+  /// A flagged group counts for the dynamics only while its lowest sole is below this: flags that claim
+  /// contact for a foot in the air (a floating fake keeps its flags) do not hold the robot up.
+  double contact_flag_max_height_m = 0.06;
+  // Foot skate φ: a foot is in static contact in a frame when both its heel and toe groups are — by the
+  // flags, or by height alone (same hysteresis, speed ignored: a planted foot that slides must count),
+  // and, without flags, low through ±static_contact_margin_s around the frame (an erosion of the
+  // low-height mask): the frames where a swing foot skims the floor just after lift-off or before
+  // touch-down drop out, a foot that slides along the floor for longer does not.
+  double static_contact_margin_s = 0.1;
   // Inverse dynamics.
   ContactDynamicsConfig dynamics;
   double id_rate_hz = 0;                     ///< 0: the motion's own frames; else resampled at this rate
   int max_violations_listed = 32;            ///< reasons kept (the count is always exact)
+  double residual_window_s = 1.0;            ///< window of Stage1Result::residual_g_window_peak
 };
 
 /// One hard kinematic violation: `code` is stable, `frame` the first frame it occurred in (0-based).
@@ -70,12 +78,15 @@ struct Stage1Result {
   std::vector<std::string> reasons;            ///< violations[i].reason(), same order
   double residual_g_mean = 0;        ///< mean over samples of ‖residual force‖ / (m·g)
   double residual_g_peak = 0;
+  /// Max over windows of residual_window_s of the mean residual: a sustained need (a floating second)
+  /// stands out, a one-frame spike of real data does not.
+  double residual_g_window_peak = 0;
   double residual_torque_nm_mean = 0;
   double residual_torque_nm_peak = 0;
   std::vector<double> peak_torque_ratio;  ///< per joint: max |τ| / limit
   double peak_torque_ratio_max = 0;
   int peak_torque_joint = -1;
-  double foot_skate_cm_s = 0;        ///< φ: mean horizontal sole speed over static-contact group-frames
+  double foot_skate_cm_s = 0;        ///< φ: mean horizontal sole speed over static-contact foot-frames
   double contact_fraction = 0;       ///< fraction of samples with at least one group in contact
   bool contacts_from_flags = false;
   Stage1Series series;
