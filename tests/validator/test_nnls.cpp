@@ -122,6 +122,69 @@ TEST(Nnls, DegenerateCases) {
   EXPECT_NEAR(st.residual_norm, 1, 1e-15);
 }
 
+TEST(NnlsNormal, AgreesWithTheQrFormOnFullRankProblems) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g;
+  NnlsSolver a, b;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 20), m = n + static_cast<int>(rng() % 10);
+    Eigen::MatrixXd A(m, n);
+    Eigen::VectorXd y(m);
+    for (int i = 0; i < m; ++i) {
+      y[i] = 5 * g(rng);
+      for (int j = 0; j < n; ++j) A(i, j) = g(rng);
+    }
+    Eigen::VectorXd x1, x2;
+    a.solve(A, y, x1);
+    const NnlsStatus st = b.solve_normal(A.transpose() * A, A.transpose() * y, x2);
+    EXPECT_TRUE(st.converged);
+    EXPECT_LT((x1 - x2).norm(), 1e-8 * (1 + x1.norm())) << "trial " << trial;
+    EXPECT_NEAR(st.objective, 0.5 * ((A * x2 - y).squaredNorm() - y.squaredNorm()), 1e-8 * (1 + y.squaredNorm()));
+  }
+}
+
+TEST(NnlsNormal, RegularisedUnderdeterminedProblemsSatisfyKkt) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g;
+  NnlsSolver s;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 4 + static_cast<int>(rng() % 36);
+    Eigen::MatrixXd A(6, n);
+    Eigen::VectorXd y(6);
+    for (int i = 0; i < 6; ++i) {
+      y[i] = 100 * g(rng);
+      for (int j = 0; j < n; ++j) A(i, j) = g(rng);
+    }
+    Eigen::MatrixXd G = A.transpose() * A;
+    G.diagonal().array() += 1e-6;
+    const Eigen::VectorXd h = A.transpose() * y;
+    Eigen::VectorXd x;
+    EXPECT_TRUE(s.solve_normal(G, h, x).converged);
+    const Eigen::VectorXd w = h - G * x;  // KKT of min ½xᵀGx − hᵀx, x ≥ 0
+    for (int j = 0; j < n; ++j) {
+      EXPECT_GE(x[j], 0);
+      if (x[j] > 0) {
+        EXPECT_NEAR(w[j], 0, 1e-7 * (1 + h.cwiseAbs().maxCoeff()));
+      } else {
+        EXPECT_LE(w[j], 1e-7 * (1 + h.cwiseAbs().maxCoeff()));
+      }
+    }
+  }
+}
+
+TEST(NnlsNormal, SingularGramLeavesDependentColumnsOut) {
+  Eigen::MatrixXd A(2, 3);
+  A << 1, 1, 0, 1, 1, 0;  // duplicated and zero columns: G singular
+  NnlsSolver s;
+  Eigen::VectorXd x;
+  const NnlsStatus st = s.solve_normal(A.transpose() * A, A.transpose() * Eigen::Vector2d(2, 2), x);
+  EXPECT_TRUE(st.converged);
+  EXPECT_NEAR((A * x - Eigen::Vector2d(2, 2)).norm(), 0, 1e-12);
+  EXPECT_EQ(x[2], 0);
+  Eigen::VectorXd none;
+  EXPECT_TRUE(s.solve_normal(Eigen::MatrixXd(0, 0), Eigen::VectorXd(0), none).converged);
+}
+
 TEST(Nnls, DeterministicAcrossSolverInstances) {
   Eigen::MatrixXd A = Eigen::MatrixXd::Random(6, 20);
   Eigen::VectorXd b = Eigen::VectorXd::Random(6);

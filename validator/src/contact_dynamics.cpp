@@ -47,9 +47,8 @@ void ContactDynamics::fit_contacts(mjData* d, std::span<const ContactPoint> acti
   out_.nnls_converged = true;
   if (np > 0) {
     const int cols = ne * np;
-    a_.resize(6 + cols, cols);
-    a_.setZero();
-    b_.setZero(6 + cols);
+    a_.resize(6, cols);
+    b_.resize(6);
     const double w_torque = 1.0 / config_.torque_length_m;
     for (int k = 0; k < np; ++k) {
       const auto p = contact_world_sole(d, active[static_cast<std::size_t>(k)]);
@@ -63,10 +62,13 @@ void ContactDynamics::fit_contacts(mjData* d, std::span<const ContactPoint> acti
         }
     }
     for (int r = 0; r < 6; ++r) b_[r] = r < 3 ? out_.base_needed[static_cast<std::size_t>(r)] : out_.base_needed[static_cast<std::size_t>(r)] * w_torque;
-    const double scale = a_.topRows(6).squaredNorm() / cols;
-    const double reg = std::sqrt(config_.regularization * scale);
-    for (int c = 0; c < cols; ++c) a_(6 + c, c) = reg;
-    out_.nnls_converged = nnls_.solve(a_, b_, coef_).converged;
+    const double scale = a_.squaredNorm() / cols;
+    g_.resize(cols, cols);
+    g_.noalias() = a_.transpose() * a_;
+    g_.diagonal().array() += config_.regularization * scale;
+    h_.resize(cols);
+    h_.noalias() = a_.transpose() * b_;
+    out_.nnls_converged = nnls_.solve_normal(g_, h_, coef_).converged;
     for (int k = 0; k < np; ++k)
       for (int e = 0; e < ne; ++e)
         for (int c = 0; c < 3; ++c) out_.contact_force[static_cast<std::size_t>(3 * k + c)] += coef_[k * ne + e] * edges_(c, e);

@@ -8,7 +8,8 @@
 // 2. Contact forces at the active points inside linearised friction pyramids: f_i = Σ_k c_ik d_k with
 //    d_k = ẑ + μ·(cos θ_k, sin θ_k, 0), θ_k = 2πk/E, c ≥ 0 (flat floor at z = 0, normal +z). The
 //    coefficients minimise ‖W (J_baseᵀ f − τ_base)‖² + λ‖c‖² by NNLS (W scales the torque rows by
-//    1/torque_length_m; λ = regularization spreads the load over the points so the solution is unique).
+//    1/torque_length_m; λ = regularization spreads the load over the points so the solution is unique),
+//    solved in normal-equation form (NnlsSolver::solve_normal).
 // 3. Residual base wrench r = τ_base − J_baseᵀ f (free-joint dofs: force in world frame, N; torque in the
 //    root's local frame about its origin, N·m); implied actuator torques τ_joints = τ − Jᵀ f on the
 //    joint dofs.
@@ -72,8 +73,9 @@ class ContactDynamics {
   ContactDynamicsResult out_;
   std::vector<double> jacp_;   // 3 × nv per point
   std::vector<double> tmp_nv_;
-  Eigen::MatrixXd a_;          // weighted fit matrix (6 + regularisation rows) × (E · points)
-  Eigen::VectorXd b_, coef_;
+  Eigen::MatrixXd a_;          // weighted fit matrix 6 × (E · points)
+  Eigen::MatrixXd g_;          // aᵀa + λ·scale·I
+  Eigen::VectorXd b_, h_, coef_;
   Eigen::MatrixXd edges_;      // 3 × E
   NnlsSolver nnls_;
 };
