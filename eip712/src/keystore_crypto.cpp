@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "han/eip712/random.h"
 #include "han/eip712/secp256k1.h"
 
 namespace han::eip712::detail {
@@ -35,8 +36,14 @@ void aes128_ctr(ByteView key, ByteView iv, ByteView in, std::uint8_t* out) {
     throw std::runtime_error("OpenSSL AES-128-CTR failed");
 }
 
-void random_bytes(std::uint8_t* out, std::size_t n) {
-  if (RAND_bytes(out, static_cast<int>(n)) != 1) throw std::runtime_error("OS random generator failed");
-}
+void random_bytes(std::uint8_t* out, std::size_t n) { han::random_bytes(std::span<std::uint8_t>(out, n)); }
 
 }  // namespace han::eip712::detail
+
+namespace han {
+
+void random_bytes(std::span<std::uint8_t> out) {
+  if (RAND_bytes(out.data(), static_cast<int>(out.size())) != 1) throw std::runtime_error("OS random generator failed");
+}
+
+}  // namespace han

@@ -1,7 +1,196 @@
+// hanctl keygen, hash-typed, sign-typed, verify: EIP-712 typed data with standard keystores.
+#include <iostream>
+
 #include "commands.h"
+#include "crypto_commands.h"
+#include "han/eip712/keystore.h"
+#include "han/eip712/typed_data.h"
+#include "key_files.h"
 
 namespace hanctl {
+namespace {
 
-void register_crypto_commands(CLI::App& /*app*/) {}
+using nlohmann::json;
+
+json hashes_json(const han::eip712::TypedDataHashes& h) {
+  return {{"domainSeparator", h.domain_separator.hex()}, {"structHash", h.struct_hash.hex()}, {"digest", h.digest.hex()}};
+}
+
+json sign_json(const json& doc, const han::PrivateKey& key) {
+  auto h = han::eip712::hash_typed_data(doc);
+  if (!h) return {{"error", error_json(h.error())}};
+  han::Signature sig = han::sign_digest(key, h->digest);
+  return {{"digest", h->digest.hex()}, {"signature", sig.hex()}, {"signer", key.address().checksummed()}};
+}
+
+// Runs `one` on every JSON line of stdin, printing one JSON line each; bad lines give {"error":…}.
+template <typename F>
+void for_each_stdin_line(F one) {
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    if (line.empty()) continue;
+    json doc;
+    try {
+      doc = json::parse(line);
+    } catch (const json::parse_error&) {
+      std::cout << json{{"error", {{"code", "invalid_json"}, {"field", ""}, {"detail", "line is not JSON"}}}}.dump()
+                << "\n";
+      continue;
+    }
+    std::cout << one(doc).dump() << "\n";
+  }
+  std::cout.flush();
+}
+
+void keygen(const std::string& out, std::uint64_t n, const std::string& password_file) {
+  han::eip712::ScryptParams params;
+  params.n = n;
+  if (auto st = han::eip712::check_scrypt_params(params); !st) throw ExitError{2, "--scrypt-n: " + st.error().detail};
+  if (std::filesystem::exists(out)) throw ExitError{2, out + " exists already; refusing to overwrite a key"};
+  SecretString pw = password_file.empty() ? prompt_password("New keystore password: ", true)
+                                          : read_password_file(password_file);
+  han::PrivateKey key = han::PrivateKey::generate();
+  write_new_private_file(out, han::eip712::encrypt_keystore(key, pw.view(), params).dump(2) + "\n");
+  std::cout << key.address().checksummed() << "\n";
+}
+
+void add_keygen(CLI::App& app) {
+  auto* cmd = app.add_subcommand("keygen", "Create a new secp256k1 key in a V3 keystore file (mode 0600); prints its address");
+  auto out = std::make_shared<std::string>();
+  auto n = std::make_shared<std::uint64_t>(han::eip712::ScryptParams{}.n);
+  auto pw = std::make_shared<std::string>();
+  cmd->add_option("--out", *out, "Keystore file to create (must not exist)")->required();
+  cmd->add_option("--scrypt-n", *n, "scrypt cost N (power of two; default 262144)");
+  cmd->add_option("--password-file", *pw, "Read the password from this file instead of the terminal");
+  cmd->callback([=] { keygen(*out, *n, *pw); });
+}
+
+void add_hash_typed(CLI::App& app) {
+  auto* cmd = app.add_subcommand("hash-typed", "Print the EIP-712 domainSeparator, structHash and digest of typed data");
+  auto file = std::make_shared<std::string>();
+  auto batch = std::make_shared<bool>(false);
+  cmd->add_option("FILE", *file, "eth_signTypedData_v4 JSON file, or - for stdin");
+  cmd->add_flag("--batch", *batch, "Read one JSON document per stdin line; print one JSON result per line");
+  cmd->callback([=] {
+    if (*batch) {
+      for_each_stdin_line([](const json& doc) {
+        auto h = han::eip712::hash_typed_data(doc);
+        return h ? hashes_json(*h) : json{{"error", error_json(h.error())}};
+      });
+      return;
+    }
+    if (file->empty()) throw ExitError{2, "hash-typed needs FILE (or - for stdin)"};
+    auto h = han::eip712::hash_typed_data(read_json(*file));
+    if (!h) throw ExitError{1, "invalid typed data: " + describe(h.error())};
+    std::cout << hashes_json(*h).dump(2) << "\n";
+  });
+}
+
+void add_sign_typed(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sign-typed", "Sign typed data with a keystore key; prints digest, signature, signer");
+  auto file = std::make_shared<std::string>();
+  auto keystore = std::make_shared<std::string>();
+  auto pw = std::make_shared<std::string>();
+  auto batch = std::make_shared<bool>(false);
+  cmd->add_option("FILE", *file, "eth_signTypedData_v4 JSON file, or - for stdin");
+  cmd->add_option("--keystore", *keystore, "V3 keystore file (mode 0600)")->required();
+  cmd->add_option("--password-file", *pw, "File holding the keystore password")->required();
+  cmd->add_flag("--batch", *batch, "Sign one JSON document per stdin line; print one JSON result per line");
+  cmd->callback([=] {
+    if (!*batch && file->empty()) throw ExitError{2, "sign-typed needs FILE (or - for stdin)"};
+    han::PrivateKey key = load_keystore(*keystore, read_password_file(*pw));
+    if (*batch) {
+      for_each_stdin_line([&](const json& doc) { return sign_json(doc, key); });
+      return;
+    }
+    json result = sign_json(read_json(*file), key);
+    if (result.contains("error"))
+      throw ExitError{1, "invalid typed data: " + result["error"]["code"].get<std::string>() + " at " +
+                             result["error"]["field"].get<std::string>() + ": " +
+                             result["error"]["detail"].get<std::string>()};
+    std::cout << result.dump(2) << "\n";
+  });
+}
+
+void add_verify(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "verify", "Verify an EIP-712 signature; exit 0 with {\"valid\":true,…} or exit 1 with {\"valid\":false,…}");
+  auto file = std::make_shared<std::string>();
+  auto sig = std::make_shared<std::string>();
+  auto expect = std::make_shared<std::string>();
+  auto batch = std::make_shared<bool>(false);
+  cmd->add_option("FILE", *file,
+                  "Typed-data JSON (or - for stdin), or an attestation {\"typedData\",\"signature\"} as the gateway "
+                  "returns it");
+  cmd->add_option("--signature", *sig, "65-byte 0x-hex signature r||s||v");
+  cmd->add_option("--expect-signer", *expect, "Also require this signer address");
+  cmd->add_flag("--batch", *batch,
+                "Read {\"typedData\",\"signature\",\"expectSigner\"?} per stdin line; print one result per line");
+  cmd->callback([=] {
+    auto expected = expect->empty() ? std::nullopt : std::optional<std::string>(*expect);
+    if (*batch) {
+      for_each_stdin_line([](const json& line) {
+        if (!line.is_object() || !line.contains("typedData") || !line.contains("signature") ||
+            !line["signature"].is_string())
+          return Verification{false, std::nullopt, "invalid_json: need typedData and signature"}.to_json();
+        std::optional<std::string> want;
+        if (line.contains("expectSigner") && line["expectSigner"].is_string()) want = line["expectSigner"];
+        return verify_typed(line["typedData"], line["signature"].get<std::string>(), want).to_json();
+      });
+      return;
+    }
+    if (file->empty()) throw ExitError{2, "verify needs FILE (or - for stdin)"};
+    json doc = read_json(*file);
+    std::string signature = *sig;
+    if (doc.is_object() && doc.contains("typedData")) {  // an attestation as the gateway answers it
+      if (signature.empty() && doc.contains("signature") && doc["signature"].is_string()) signature = doc["signature"];
+      doc = doc["typedData"];
+    }
+    if (signature.empty()) throw ExitError{2, "verify needs --signature (or a file with a signature field)"};
+    Verification v = verify_typed(doc, signature, expected);
+    std::cout << v.to_json().dump(2) << "\n";
+    if (!v.valid) throw ExitError{1, ""};
+  });
+}
+
+}  // namespace
+
+std::string describe(const han::Error& e) {
+  return e.code + (e.field.empty() ? "" : " at " + e.field) + (e.detail.empty() ? "" : ": " + e.detail);
+}
+
+json error_json(const han::Error& e) { return {{"code", e.code}, {"field", e.field}, {"detail", e.detail}}; }
+
+json Verification::to_json() const {
+  json j = {{"valid", valid}};
+  if (signer) j["signer"] = signer->checksummed();
+  if (!valid) j["reason"] = reason;
+  return j;
+}
+
+Verification verify_typed(const json& typed_data, const std::string& signature_hex,
+                          const std::optional<std::string>& expect_signer) {
+  auto hashes = han::eip712::hash_typed_data(typed_data);
+  if (!hashes) return {false, std::nullopt, "invalid typed data: " + describe(hashes.error())};
+  auto sig = han::Signature::from_hex(signature_hex);
+  if (!sig) return {false, std::nullopt, describe(sig.error())};
+  auto signer = han::recover_signer(hashes->digest, *sig);
+  if (!signer) return {false, std::nullopt, describe(signer.error())};
+  if (expect_signer) {
+    auto want = han::Address::parse(*expect_signer);
+    if (!want) return {false, *signer, "--expect-signer: " + describe(want.error())};
+    if (*want != *signer) return {false, *signer, "signer_mismatch: signed by " + signer->checksummed()};
+  }
+  return {true, *signer, ""};
+}
+
+void register_crypto_commands(CLI::App& app) {
+  add_keygen(app);
+  add_hash_typed(app);
+  add_sign_typed(app);
+  add_verify(app);
+  register_demo_command(app);
+  register_tx_commands(app);
+}
 
 }  // namespace hanctl

@@ -1,1 +1,6 @@
 # Tests for gateway/ (see tests/CMakeLists.txt for han_add_gtest).
+
+# hanctl's crypto subcommands, run as child processes of the test.
+han_add_gtest(hanctl_crypto_tests SOURCES test_cli_crypto.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(hanctl_crypto_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
+add_dependencies(hanctl_crypto_tests hanctl)
