@@ -1,0 +1,11 @@
+# The independent cross-check against ethers@6, @metamask/eth-sig-util and viem (npm ci at the repo root).
+# It fails loudly, never skips, when node or node_modules is missing.
+find_program(HAN_NODE node)
+if(HAN_NODE)
+  add_test(NAME node_crosscheck
+           COMMAND ${HAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck.mjs $<TARGET_FILE:hanctl> --docs 320 --seed 712)
+else()
+  add_test(NAME node_crosscheck
+           COMMAND sh -c "echo 'node_crosscheck: FAILED: node is not installed (run scripts/setup.sh)' >&2; exit 1")
+endif()
+set_tests_properties(node_crosscheck PROPERTIES LABELS "node;slow" TIMEOUT 300)
