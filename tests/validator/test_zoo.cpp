@@ -431,7 +431,7 @@ TEST(ZooFakes, TimeWarpPlaysTheSameFramesFaster) {
   }
   const Motion half = make_time_warp(walk(), 1.5);  // non-integer factors interpolate
   EXPECT_NEAR(half.frames[1].joints[3], 0.5 * (walk().frames[1].joints[3] + walk().frames[2].joints[3]), 1e-12);
-  for (const char* name : {"walk_0.5_timewarp3_long", "walk_0.5_timewarp5_long", "squat_fast_timewarp5_long"}) {
+  for (const char* name : {"walk_0.5_timewarp3_long", "walk_0.5_timewarp5_long"}) {
     EXPECT_NEAR(entry(name).motion.duration_s(), 8.0, 0.05) << name;
   }
 }

@@ -108,10 +108,6 @@ Result<std::vector<ZooMotion>> make_zoo(const Robot& robot) {
                            "x faster (8 s)",
                        make_time_warp(*longer, factor)));
   }
-  auto squats = make_feasible(robot, "squat_fast", 40.0);
-  if (!squats) return squats.error();
-  zoo.push_back(fake("squat_fast_timewarp5_long", "squat_fast", "40 s of 0.6 Hz squats played 5x faster (8 s, 3 Hz)",
-                     make_time_warp(*squats, 5.0)));
   zoo.push_back(fake("stand_ground_penetration", "stand", "root 0.15 m lower in every frame", make_ground_penetration(stand)));
   zoo.push_back(fake("walk_0.5_ground_penetration", "walk_0.5", "root 0.15 m lower in every frame",
                      make_ground_penetration(walk)));
