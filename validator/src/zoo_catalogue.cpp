@@ -77,22 +77,10 @@ Result<Motion> make_feasible(const Robot& robot, const std::string& name, double
   return checked(robot, f->build(*body, duration_s > 0 ? duration_s : kZooDefaultDurationS));
 }
 
-Result<std::vector<ZooMotion>> make_zoo(const Robot& robot) {
-  std::vector<ZooMotion> zoo;
-  std::map<std::string, Motion> by_name;
-  for (const auto& f : feasible_table()) {
-    auto m = make_feasible(robot, f.name);
-    if (!m) return m.error();
-    by_name[f.name] = *m;
-    zoo.push_back(ZooMotion{f.name, true, f.description, std::move(m.value()), "", false});
-  }
-  zoo.push_back(ZooMotion{"walk_0.5_noflags", true, "walk_0.5 without contact flags",
-                          strip_contacts(by_name["walk_0.5"]), "walk_0.5", false});
-  zoo.push_back(ZooMotion{"stand_noflags", true, "stand without contact flags", strip_contacts(by_name["stand"]),
-                          "stand", false});
+namespace {
 
-  const Motion& stand = by_name["stand"];
-  const Motion& walk = by_name["walk_0.5"];
+// The fakes of SPEC §5.3, made from the feasible `stand` and `walk_0.5`.
+Status add_fakes(const Robot& robot, const Motion& stand, const Motion& walk, std::vector<ZooMotion>& zoo) {
   zoo.push_back(fake("stand_floating", "stand", "root +0.3 m held for 1 s from 3 s, joints unchanged", make_floating(stand)));
   zoo.push_back(fake("stand_sliding", "stand", "root slides at 1 m/s from 2 s, feet planted in the joints", make_sliding(stand)));
   zoo.push_back(fake("stand_teleport", "stand", "root jumps 0.5 m forward in one frame at 4 s", make_teleport(stand)));
@@ -100,6 +88,7 @@ Result<std::vector<ZooMotion>> make_zoo(const Robot& robot) {
                      make_teleport(walk, 4.0, {0.0, 0.5, 0.0})));
   zoo.push_back(fake("walk_0.5_timewarp3", "walk_0.5", "walk_0.5 played 3x faster (3.3 s)", make_time_warp(walk, 3.0)));
   zoo.push_back(fake("walk_0.5_timewarp5", "walk_0.5", "walk_0.5 played 5x faster (2 s)", make_time_warp(walk, 5.0)));
+  // Long sources, so that a time-warped fake is as long as a real motion and not rejected only for length.
   for (int factor : {3, 5}) {
     auto longer = make_feasible(robot, "walk_0.5", 8.0 * factor);
     if (!longer) return longer.error();
@@ -116,6 +105,26 @@ Result<std::vector<ZooMotion>> make_zoo(const Robot& robot) {
   zoo.push_back(fake("stand_knee_hyperextension", "stand", "both knees 0.5 rad beyond their lower limit for 2 s from 3 s",
                      std::move(hyper.value())));
   zoo.push_back(fake("stand_upside_down", "stand", "root rotated 180° about x", make_upside_down(stand)));
+  return ok_status();
+}
+
+}  // namespace
+
+Result<std::vector<ZooMotion>> make_zoo(const Robot& robot) {
+  std::vector<ZooMotion> zoo;
+  std::map<std::string, Motion> by_name;
+  for (const auto& f : feasible_table()) {
+    auto m = make_feasible(robot, f.name);
+    if (!m) return m.error();
+    by_name[f.name] = *m;
+    zoo.push_back(ZooMotion{f.name, true, f.description, std::move(m.value()), "", false});
+  }
+  const Motion& stand = by_name["stand"];
+  const Motion& walk = by_name["walk_0.5"];
+  zoo.push_back(ZooMotion{"walk_0.5_noflags", true, "walk_0.5 without contact flags", strip_contacts(walk), "walk_0.5", false});
+  zoo.push_back(ZooMotion{"stand_noflags", true, "stand without contact flags", strip_contacts(stand), "stand", false});
+  const Status fakes = add_fakes(robot, stand, walk, zoo);
+  if (!fakes) return fakes.error();
   for (auto& z : zoo) {
     auto valid = checked(robot, z.motion);
     if (!valid) return make_error(valid.error().code, z.name + ": " + valid.error().detail, valid.error().field);
