@@ -1,0 +1,87 @@
+// hanctl hash-motion, run as a child process: the hash it prints equals the library's, JSON and CSV
+// agree, and unreadable input exits non-zero with the error code on stderr.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "han/validator/motion_io.h"
+#include "test_motion_util.h"
+
+namespace han::validator {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+class HashMotionCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("han_hash_motion_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  CliRun run(const std::string& args) {
+    const std::string cmd = std::string(HANCTL) + " hash-motion " + args + " >" + (dir_ / "out").string() + " 2>" +
+                            (dir_ / "err").string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "out"), slurp(dir_ / "err")};
+  }
+  fs::path dir_;
+};
+
+TEST_F(HashMotionCli, PrintsTheEpisodeHashForJsonAndCsv) {
+  const Motion m = validate_motion(testing::synthetic_motion(20, 29, 30, true), {}).value();
+  const std::string want = episode_hash(m).hex() + "\n";
+  const fs::path json = write("m.json", write_motion_json(m));
+  const fs::path csv = write("m.csv", write_motion_csv(m));
+  const CliRun a = run(json.string()), b = run(csv.string());
+  EXPECT_EQ(a.code, 0) << a.err;
+  EXPECT_EQ(a.out, want);
+  EXPECT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(b.out, want);
+  // --format overrides the extension; --fps changes a CSV's frame rate and so its hash.
+  const fs::path txt = write("m.txt", write_motion_csv(m));
+  EXPECT_EQ(run("--format csv " + txt.string()).out, want);
+  const CliRun fast = run("--fps 60 " + csv.string());
+  EXPECT_EQ(fast.code, 0);
+  EXPECT_NE(fast.out, want);
+  const CliRun js = run("--json " + json.string());
+  EXPECT_NE(js.out.find("\"episode_hash\":\"" + episode_hash(m).hex() + "\""), std::string::npos) << js.out;
+}
+
+TEST_F(HashMotionCli, BadInputExitsNonZeroNamingThePlace) {
+  Motion m = testing::synthetic_motion(5);
+  std::string csv = write_motion_csv(validate_motion(m, {}).value());
+  csv.replace(csv.find(','), 1, ",nan,");  // row 1 gets 37 columns… and a NaN
+  CliRun r = run(write("bad.csv", csv).string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("motion_non_finite at row 1, column 2"), std::string::npos) << r.err;
+  r = run((dir_ / "missing.json").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("motion_io_error"), std::string::npos) << r.err;
+  r = run("--fps 50 " + write("m.json", write_motion_json(validate_motion(m, {}).value())).string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("motion_bad_fps"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace han::validator
