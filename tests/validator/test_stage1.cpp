@@ -69,6 +69,7 @@ TEST_F(Stage1, StandingStillIsConsistent) {
   EXPECT_LT(r.residual_torque_nm_peak, 0.5);
   EXPECT_LT(r.foot_skate_cm_s, 0.01);
   EXPECT_DOUBLE_EQ(r.contact_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(r.body_support_fraction, 0.0);
   EXPECT_FALSE(r.contacts_from_flags);
   ASSERT_EQ(r.series.residual_g.size(), 91u);
   ASSERT_EQ(r.peak_torque_ratio.size(), 29u);
@@ -183,6 +184,38 @@ TEST_F(Stage1, NanFrameIsRefusedByTheReader) {
   ASSERT_FALSE(csv.ok());
   EXPECT_EQ(csv.error().code, "motion_non_finite");
   EXPECT_EQ(csv.error().field, "row 11, column 3");
+}
+
+TEST_F(Stage1, LyingOnTheFloorIsSupportedByTheBody) {
+  // On its back (body x up), lowered until the lowest collision geom touches the floor.
+  const double h = std::sqrt(0.5);
+  Motion m = standing(1.0, [&](MotionFrame& f, double) { f.root_quat_wxyz = {h, 0, -h, 0}; f.root_pos[2] = 1.0; });
+  {
+    const Robot& rb = robot();
+    DataPtr d = make_data(rb.model.get());
+    const QposLayout l = qpos_layout(rb).value();
+    std::vector<double> q = l.qpos0;
+    const MotionFrame& f = m.frames[0];
+    std::copy(f.root_pos.begin(), f.root_pos.end(), q.begin() + l.root_qpos_adr);
+    std::copy(f.root_quat_wxyz.begin(), f.root_quat_wxyz.end(), q.begin() + l.root_qpos_adr + 3);
+    for (std::size_t j = 0; j < f.joints.size(); ++j) q[static_cast<std::size_t>(l.joint_qpos_adr[j])] = f.joints[j];
+    std::copy(q.begin(), q.end(), d->qpos);
+    mj_kinematics(rb.model.get(), d.get());
+    std::vector<ContactPoint> all;
+    body_support_points(rb.model.get(), d.get(), std::vector<std::uint8_t>(1, 1), 10.0, all);
+    ASSERT_FALSE(all.empty());
+    double lowest = 10;
+    for (const ContactPoint& p : all) lowest = std::min(lowest, contact_world_sole(d.get(), p)[2]);
+    for (auto& fr : m.frames) fr.root_pos[2] -= lowest;
+  }
+  const Stage1Result r = run(m);
+  EXPECT_FALSE(has(r, "upside_down")) << all(r);
+  EXPECT_DOUBLE_EQ(r.body_support_fraction, 1.0);
+  EXPECT_LT(r.residual_g_mean, 0.05);
+  Stage1Config feet_only;
+  feet_only.body_support_height_m = 0;
+  // The heels touch the floor too, but they alone cannot hold a lying body.
+  EXPECT_GT(run(m, feet_only).residual_g_mean, 0.2);
 }
 
 TEST_F(Stage1, SlidingWithPlantedFeetSkates) {

@@ -62,13 +62,23 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
   s.joint_torque.resize(static_cast<std::size_t>(count) * nj);
   r.peak_torque_ratio.assign(nj, 0.0);
   std::vector<ContactPoint> active;
-  active.reserve(contacts.points.size());
-  int with_contact = 0;
+  active.reserve(contacts.points.size() + static_cast<std::size_t>(m->ngeom));
+  std::vector<std::uint8_t> excluded(static_cast<std::size_t>(m->nbody), 0);
+  excluded[0] = 1;
+  for (const ContactPoint& p : contacts.points) excluded[static_cast<std::size_t>(p.body)] = 1;
+  int with_contact = 0, with_body = 0;
   for (int k = 0; k < count; ++k) {
     const auto& f = flags[static_cast<std::size_t>(samples.frame[static_cast<std::size_t>(k)])];
     active.clear();
     for (const ContactPoint& p : contacts.points)
       if (f[static_cast<std::size_t>(p.group)]) active.push_back(p);
+    if (config.body_support_height_m > 0) {
+      const std::size_t feet = active.size();
+      std::copy(samples.states.qpos_at(k), samples.states.qpos_at(k) + m->nq, d->qpos);
+      mj_kinematics(m, d.get());
+      body_support_points(m, d.get(), excluded, config.body_support_height_m, active);
+      with_body += active.size() > feet ? 1 : 0;
+    }
     with_contact += active.empty() ? 0 : 1;
     const auto& res = dyn.solve(d.get(), samples.states.qpos_at(k), samples.states.qvel_at(k),
                                 samples.states.qacc_at(k), active);
@@ -95,6 +105,7 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
   r.residual_torque_nm_mean = mean(s.residual_torque_nm);
   r.residual_torque_nm_peak = peak(s.residual_torque_nm);
   r.contact_fraction = count > 0 ? static_cast<double>(with_contact) / count : 0.0;
+  r.body_support_fraction = count > 0 ? static_cast<double>(with_body) / count : 0.0;
   for (std::size_t j = 0; j < nj; ++j)
     if (r.peak_torque_ratio[j] > r.peak_torque_ratio_max) {
       r.peak_torque_ratio_max = r.peak_torque_ratio[j];

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "han/eip712/result.h"
@@ -13,6 +14,8 @@ namespace han::validator {
 /// Index of each contact flag / group.
 enum ContactGroup : int { kLeftHeel = 0, kLeftToe = 1, kRightHeel = 2, kRightToe = 3 };
 inline constexpr int kContactGroups = 4;
+/// Group of a support point on a body other than the feet (knees, hands, pelvis… on the floor).
+inline constexpr int kBodySupport = 4;
 
 /// A point fixed on a body: world position = xpos[body] + xmat[body]·local; the sole is `radius` below it
 /// (a contact sphere's centre and radius; 0 for a bare point).
@@ -38,5 +41,14 @@ ContactLayout contact_layout_from_points(std::vector<ContactPoint> points);
 
 /// World position of a contact point's sole (centre minus radius along world z). Needs xpos/xmat.
 std::array<double, 3> contact_world_sole(const mjData* d, const ContactPoint& p);
+
+/// Support points from the other bodies: for every collision geom (contype or conaffinity set) of a body
+/// not in `excluded` (the feet, the world), its lowest point in the world (sphere, capsule, box and
+/// cylinder exactly; other shapes are skipped) when that lies below `max_height` — where a kneeling,
+/// sitting or lying reference rests on the floor. Appended to `out` as body-fixed points (group
+/// kBodySupport, radius 0). Needs geom_xpos/geom_xmat and xpos/xmat (mj_kinematics). Does not allocate
+/// beyond `out`'s growth.
+void body_support_points(const mjModel* m, const mjData* d, const std::vector<std::uint8_t>& excluded,
+                         double max_height, std::vector<ContactPoint>& out);
 
 }  // namespace han::validator

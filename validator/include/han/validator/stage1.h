@@ -45,6 +45,9 @@ struct Stage1Config {
   // low-height mask): the frames where a swing foot skims the floor just after lift-off or before
   // touch-down drop out, a foot that slides along the floor for longer does not.
   double static_contact_margin_s = 0.1;
+  /// Bodies other than the feet may support the robot where a collision geom's lowest point is below
+  /// this (kneeling, sitting, lying, hands on the floor: fall-and-get-up references). ≤ 0 disables.
+  double body_support_height_m = 0.03;
   // Inverse dynamics.
   ContactDynamicsConfig dynamics;
   double id_rate_hz = 0;                     ///< 0: the motion's own frames; else resampled at this rate
@@ -87,7 +90,8 @@ struct Stage1Result {
   double peak_torque_ratio_max = 0;
   int peak_torque_joint = -1;
   double foot_skate_cm_s = 0;        ///< φ: mean horizontal sole speed over static-contact foot-frames
-  double contact_fraction = 0;       ///< fraction of samples with at least one group in contact
+  double contact_fraction = 0;       ///< fraction of samples with at least one support point (foot or body)
+  double body_support_fraction = 0;  ///< fraction of samples where a non-foot body supported the robot
   bool contacts_from_flags = false;
   Stage1Series series;
 };
