@@ -25,9 +25,11 @@ constexpr const char* kPasswordName = "oracle.password";
 void create_dev_keystore(const fs::path& keystore, const fs::path& password_file) {
   std::array<std::uint8_t, 24> raw{};
   han::random_bytes(raw);
-  SecretString password(han::to_hex(raw).substr(2));
+  std::string text = han::to_hex(raw).substr(2) + "\n";  // 48 hex digits: 192 random bits
   han::secure_wipe(raw.data(), raw.size());
-  write_new_private_file(password_file, std::string(password.view()) + "\n");
+  SecretString password(std::string_view(text).substr(0, text.size() - 1));
+  write_new_private_file(password_file, text);
+  han::secure_wipe(text.data(), text.size());
   han::PrivateKey key = han::PrivateKey::generate();
   write_new_private_file(keystore, han::eip712::encrypt_keystore(key, password.view()).dump(2) + "\n");
   std::cerr << "demo: created development keystore " << keystore.string() << " (address "

@@ -5,6 +5,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <array>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -14,45 +15,54 @@
 namespace hanctl {
 namespace fs = std::filesystem;
 
-void SecretString::wipe() {
-  han::secure_wipe(s_.data(), s_.size());
-  s_.clear();
-}
+SecretString::~SecretString() { han::secure_wipe(s_.data(), s_.size()); }
 
 namespace {
 
-std::string strip_newline(std::string s) {
-  if (!s.empty() && s.back() == '\n') s.pop_back();
-  if (!s.empty() && s.back() == '\r') s.pop_back();
+std::string_view strip_newline(std::string_view s) {
+  if (!s.empty() && s.back() == '\n') s.remove_suffix(1);
+  if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
   return s;
 }
 
-// Reads one line from the terminal with echo off; restores the terminal even on error.
-std::string read_tty_line(int fd, const std::string& prompt) {
+// A fixed buffer for secrets read from a file or the terminal; wiped when it goes out of scope.
+struct ScratchBuffer {
+  std::array<char, 4096> b{};
+  std::size_t n = 0;
+  ~ScratchBuffer() { han::secure_wipe(b.data(), b.size()); }
+  std::string_view view() const { return {b.data(), n}; }
+};
+
+// Reads one line from the terminal with echo off; restores the terminal afterwards.
+SecretString read_tty_line(int fd, const std::string& prompt) {
   termios old{};
   if (tcgetattr(fd, &old) != 0) throw ExitError{2, "cannot read the terminal; use --password-file"};
   termios quiet = old;
   quiet.c_lflag &= ~static_cast<tcflag_t>(ECHO);
   if (write(fd, prompt.data(), prompt.size()) < 0 || tcsetattr(fd, TCSAFLUSH, &quiet) != 0)
     throw ExitError{2, "cannot turn off terminal echo; use --password-file"};
-  std::string line;
+  ScratchBuffer line;
   char c = 0;
-  while (read(fd, &c, 1) == 1 && c != '\n') line.push_back(c);
+  while (line.n < line.b.size() && read(fd, &c, 1) == 1 && c != '\n') line.b[line.n++] = c;
+  c = 0;
   tcsetattr(fd, TCSAFLUSH, &old);
   if (write(fd, "\n", 1) < 0) { /* the newline is cosmetic */ }
-  return strip_newline(std::move(line));
+  return SecretString(strip_newline(line.view()));
 }
 
 }  // namespace
 
 SecretString read_password_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ExitError{2, "cannot read password file " + path.string()};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  SecretString pw(strip_newline(ss.str()));
-  std::string buffer = ss.str();
-  han::secure_wipe(buffer.data(), buffer.size());
+  int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw ExitError{2, "cannot read password file " + path.string()};
+  ScratchBuffer buf;
+  ssize_t got = 0;
+  while (buf.n < buf.b.size() && (got = read(fd, buf.b.data() + buf.n, buf.b.size() - buf.n)) > 0)
+    buf.n += static_cast<std::size_t>(got);
+  close(fd);
+  if (got < 0) throw ExitError{2, "cannot read password file " + path.string()};
+  if (buf.n == buf.b.size()) throw ExitError{2, "password file " + path.string() + " is too long"};
+  SecretString pw(strip_newline(buf.view()));
   if (pw.empty()) throw ExitError{2, "password file " + path.string() + " is empty"};
   return pw;
 }
@@ -60,9 +70,9 @@ SecretString read_password_file(const fs::path& path) {
 SecretString prompt_password(const std::string& prompt, bool confirm) {
   int fd = open("/dev/tty", O_RDWR | O_NOCTTY);
   if (fd < 0) throw ExitError{2, "no terminal to ask for the password; use --password-file"};
-  SecretString first(read_tty_line(fd, prompt));
+  SecretString first = read_tty_line(fd, prompt);
   if (confirm) {
-    SecretString again(read_tty_line(fd, "Repeat password: "));
+    SecretString again = read_tty_line(fd, "Repeat password: ");
     if (again.view() != first.view()) {
       close(fd);
       throw ExitError{2, "passwords do not match"};

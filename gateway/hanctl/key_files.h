@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -12,23 +14,23 @@
 
 namespace hanctl {
 
-/// A password held in memory only as long as needed: wiped on destruction. Never printed.
+/// A password held in memory only as long as needed: one heap buffer (no small-string copies), wiped on
+/// destruction. Never printed. Callers wipe whatever buffer they built it from.
 class SecretString {
  public:
   SecretString() = default;
-  explicit SecretString(std::string s) : s_(std::move(s)) {}
-  SecretString(SecretString&& o) noexcept : s_(std::move(o.s_)) { o.wipe(); }
+  explicit SecretString(std::string_view s) : s_(s.begin(), s.end()) {}
+  SecretString(SecretString&& o) noexcept = default;  // a vector move hands over the buffer itself
   SecretString& operator=(SecretString&&) = delete;
   SecretString(const SecretString&) = delete;
   SecretString& operator=(const SecretString&) = delete;
-  ~SecretString() { wipe(); }
+  ~SecretString();
 
-  std::string_view view() const { return s_; }
+  std::string_view view() const { return {s_.data(), s_.size()}; }
   bool empty() const { return s_.empty(); }
 
  private:
-  void wipe();
-  std::string s_;
+  std::vector<char> s_;
 };
 
 /// Reads a password file: its content without one trailing newline. Throws ExitError when unreadable or empty.
