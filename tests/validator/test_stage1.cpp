@@ -75,6 +75,8 @@ TEST_F(Stage1, StandingStillIsConsistent) {
   ASSERT_EQ(r.peak_torque_ratio.size(), 29u);
   EXPECT_GT(r.peak_torque_ratio_max, 0.0);  // knees and ankles hold the pose
   EXPECT_LT(r.peak_torque_ratio_max, 1.0);
+  ASSERT_EQ(r.series.torque_ratio.size(), 91u);
+  EXPECT_NEAR(r.torque_ratio_window_peak, r.peak_torque_ratio_max, 1e-6);  // constant pose
 }
 
 TEST_F(Stage1, FloatingRootNeedsTheWholeGravityWrench) {
@@ -243,6 +245,22 @@ TEST_F(Stage1, Deterministic) {
   EXPECT_EQ(a.series.residual_g, b.series.residual_g);
   EXPECT_EQ(a.series.joint_torque, b.series.joint_torque);
   EXPECT_EQ(a.foot_skate_cm_s, b.foot_skate_cm_s);
+}
+
+TEST_F(Stage1, TimeWarpedMotionNeedsMoreThanTheMotorsGive) {
+  // A deep squat (hips, knees, ankles) at 1 Hz, then the same played 4× faster.
+  auto squat = [](double rate) {
+    return [rate](MotionFrame& f, double t) {
+      const double s = 0.5 - 0.5 * std::cos(2 * M_PI * rate * t);
+      f.joints[0] -= 0.6 * s, f.joints[6] -= 0.6 * s;
+      f.joints[3] += 1.2 * s, f.joints[9] += 1.2 * s;
+      f.joints[4] -= 0.6 * s, f.joints[10] -= 0.6 * s;
+      f.root_pos[2] -= 0.2 * s;
+    };
+  };
+  const Stage1Result slow = run(standing(4.0, squat(0.5))), fast = run(standing(4.0, squat(2.0)));
+  EXPECT_GT(fast.torque_ratio_window_peak, 1.5 * slow.torque_ratio_window_peak);
+  EXPECT_GT(fast.residual_g_window_peak, slow.residual_g_window_peak);
 }
 
 TEST_F(Stage1, WrongJointCountIsAnError) {

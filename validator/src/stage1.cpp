@@ -87,11 +87,16 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
     s.contacts.push_back(f);
     s.residual_g.push_back(res.residual_force_n / mg);
     s.residual_torque_nm.push_back(res.residual_torque_nm);
+    double ratio = 0;
     for (std::size_t j = 0; j < nj; ++j) {
       s.joint_torque[static_cast<std::size_t>(k) * nj + j] = res.joint_torque[j];
       const double lim = j < robot.profile.torque_limits.size() ? robot.profile.torque_limits[j] : 0.0;
-      if (lim > 0) r.peak_torque_ratio[j] = std::max(r.peak_torque_ratio[j], std::abs(res.joint_torque[j]) / lim);
+      if (lim <= 0) continue;
+      const double rj = std::abs(res.joint_torque[j]) / lim;
+      r.peak_torque_ratio[j] = std::max(r.peak_torque_ratio[j], rj);
+      ratio = std::max(ratio, rj);
     }
+    s.torque_ratio.push_back(ratio);
   }
   auto mean = [](const std::vector<double>& v) {
     double sum = 0;
@@ -102,6 +107,7 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
   r.residual_g_mean = mean(s.residual_g);
   r.residual_g_peak = peak(s.residual_g);
   r.residual_g_window_peak = window_peak(s.residual_g, config.residual_window_s * samples.states.rate_hz);
+  r.torque_ratio_window_peak = window_peak(s.torque_ratio, config.residual_window_s * samples.states.rate_hz);
   r.residual_torque_nm_mean = mean(s.residual_torque_nm);
   r.residual_torque_nm_peak = peak(s.residual_torque_nm);
   r.contact_fraction = count > 0 ? static_cast<double>(with_contact) / count : 0.0;

@@ -20,11 +20,12 @@ namespace han::validator {
 /// difference for acceleration), so a one-frame teleport shows at any fps.
 struct Stage1Config {
   // Hard kinematic checks.
-  double joint_limit_tolerance_rad = 0.02;   ///< beyond the MJCF range by more than this: violation
+  double joint_limit_tolerance_rad = 0.05;   ///< beyond the MJCF range by more than this: violation (≈3°:
+                                             ///< retargeting rounds at the limits; a fake goes well past)
   double max_joint_speed_rad_s = 30.0;       ///< G1 motors top out near 20–30 rad/s
   double max_joint_acc_rad_s2 = 1500.0;      ///< mocap noise at 30 fps stays far below
-  double max_root_speed_m_s = 6.0;           ///< faster than a G1 can run; a 0.5 m one-frame jump at 30 fps is 15
-  double max_root_acc_m_s2 = 60.0;           ///< ~6 g; the same teleport is 450 m/s² at 30 fps
+  double max_root_speed_m_s = 8.0;           ///< above a retargeted sprint; a 0.5 m one-frame jump at 30 fps is 15
+  double max_root_acc_m_s2 = 80.0;           ///< ~8 g (jump landings stay below ~5 g); that teleport is 450 m/s²
   double max_root_angular_speed_rad_s = 25.0;
   double floor_penetration_tolerance_m = 0.05;  ///< retargeted feet dip 1–4 cm (SPEC §5.1)
   double max_root_tilt_deg = 120.0;          ///< root z-axis further than this from world up: upside-down
@@ -72,6 +73,7 @@ struct Stage1Series {
   std::vector<std::array<std::uint8_t, kContactGroups>> contacts;  ///< groups used by the dynamics
   std::vector<double> residual_g;       ///< ‖residual force‖ / (m·g)
   std::vector<double> residual_torque_nm;
+  std::vector<double> torque_ratio;     ///< max over joints of |τ| / limit
   std::vector<double> joint_torque;     ///< samples × joints, row-major, N·m
 };
 
@@ -89,6 +91,9 @@ struct Stage1Result {
   std::vector<double> peak_torque_ratio;  ///< per joint: max |τ| / limit
   double peak_torque_ratio_max = 0;
   int peak_torque_joint = -1;
+  /// Max over windows of residual_window_s of the mean per-sample torque_ratio: a motion too fast for
+  /// the motors (time-warped) needs more than the limits for long, a noisy frame of real data does not.
+  double torque_ratio_window_peak = 0;
   double foot_skate_cm_s = 0;        ///< φ: mean horizontal sole speed over static-contact foot-frames
   double contact_fraction = 0;       ///< fraction of samples with at least one support point (foot or body)
   double body_support_fraction = 0;  ///< fraction of samples where a non-foot body supported the robot
