@@ -193,6 +193,21 @@ TEST(Zoo, UnknownFeasibleNameIsAnError) {
   EXPECT_EQ(m.error().field, "name");
 }
 
+TEST(Zoo, RobotsTheZooCannotDriveAreErrors) {
+  Robot no_pose = robot();
+  no_pose.profile.nominal_pose.joints.clear();
+  auto a = make_feasible(no_pose, "stand");
+  ASSERT_FALSE(a.ok());
+  EXPECT_EQ(a.error().code, "zoo_robot_unsupported");
+  EXPECT_EQ(a.error().field, "nominal_pose");
+  Robot no_sites = robot();
+  no_sites.foot_site_ids[1].clear();
+  auto b = make_zoo(no_sites);
+  ASSERT_FALSE(b.ok());
+  EXPECT_EQ(b.error().code, "zoo_robot_unsupported");
+  EXPECT_EQ(b.error().field, "feet.right");
+}
+
 TEST(Zoo, GenerationIsDeterministic) {
   for (const char* name : {"stand", "turn_in_place", "walk_0.8"}) {
     auto a = make_feasible(robot(), name);
