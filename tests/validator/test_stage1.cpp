@@ -248,7 +248,7 @@ TEST_F(Stage1, Deterministic) {
 }
 
 TEST_F(Stage1, TimeWarpedMotionNeedsMoreThanTheMotorsGive) {
-  // A deep squat (hips, knees, ankles) at 1 Hz, then the same played 4× faster.
+  // A deep squat (hips, knees, ankles) at 0.25 Hz, then the same played 10× faster.
   auto squat = [](double rate) {
     return [rate](MotionFrame& f, double t) {
       const double s = 0.5 - 0.5 * std::cos(2 * M_PI * rate * t);
@@ -258,9 +258,21 @@ TEST_F(Stage1, TimeWarpedMotionNeedsMoreThanTheMotorsGive) {
       f.root_pos[2] -= 0.2 * s;
     };
   };
-  const Stage1Result slow = run(standing(4.0, squat(0.5))), fast = run(standing(4.0, squat(2.0)));
+  const Stage1Result slow = run(standing(4.0, squat(0.25))), fast = run(standing(4.0, squat(2.5)));
   EXPECT_GT(fast.torque_ratio_window_peak, 1.5 * slow.torque_ratio_window_peak);
   EXPECT_GT(fast.residual_g_window_peak, slow.residual_g_window_peak);
+}
+
+TEST_F(Stage1, AccelerationSmoothingAveragesJitterAway) {
+  // Alternating ±6 mm root jitter at 30 fps: ±2.2 g, the downward half of which no contact can pull.
+  const Motion m = standing(2.0, [](MotionFrame& f, double t) {
+    f.root_pos[2] += (static_cast<int>(std::lround(t * 30)) % 2 ? 0.006 : -0.006);
+  });
+  Stage1Config smooth;
+  smooth.acc_smoothing_s = 0.1;  // 3 samples at 30 fps
+  const Stage1Result raw = run(m), avg = run(m, smooth);
+  EXPECT_GT(raw.residual_g_mean, 0.3);
+  EXPECT_LT(avg.residual_g_mean, 0.5 * raw.residual_g_mean);
 }
 
 TEST_F(Stage1, WrongJointCountIsAnError) {

@@ -52,6 +52,13 @@ struct Stage1Config {
   // Inverse dynamics.
   ContactDynamicsConfig dynamics;
   double id_rate_hz = 0;                     ///< 0: the motion's own frames; else resampled at this rate
+  /// Accelerations are averaged over a centred window of about this length (2·floor(½·s·rate)+1 samples,
+  /// 3 at 30 fps) before the dynamics (0: off):
+  /// finite differences of mocap amplify its jitter (2 mm white noise at 30 fps is ~1 g), and the
+  /// friction cone cannot absorb the downward half of it. Off by default: on the zoo even 3 samples at
+  /// 30 fps halve the residual of the ×3 time warp (0.51 → 0.30 m·g mean) and its windowed torque ratio
+  /// (1.41 → 0.89), and SPEC §5.2 measured 0.08 m·g on real windows without smoothing.
+  double acc_smoothing_s = 0;
   int max_violations_listed = 32;            ///< reasons kept (the count is always exact)
   double residual_window_s = 1.0;            ///< window of Stage1Result::residual_g_window_peak
 };
