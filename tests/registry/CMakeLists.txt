@@ -11,3 +11,10 @@ target_link_libraries(registry_crash_child PRIVATE han::registry)
 han_add_gtest(registry_crash_tests SOURCES test_crash.cpp LIBS han::registry TIMEOUT 300)
 target_compile_definitions(registry_crash_tests PRIVATE HAN_CRASH_CHILD="$<TARGET_FILE:registry_crash_child>")
 add_dependencies(registry_crash_tests registry_crash_child)
+
+# hanctl log/db subcommands, driven through the real binary.
+if(TARGET hanctl)
+  han_add_gtest(registry_cli_tests SOURCES test_cli_log.cpp LIBS han::registry SQLite::SQLite3 nlohmann_json::nlohmann_json)
+  target_compile_definitions(registry_cli_tests PRIVATE HAN_HANCTL="$<TARGET_FILE:hanctl>")
+  add_dependencies(registry_cli_tests hanctl)
+endif()

@@ -1,6 +1,8 @@
 // The log in the database: accepted episodes become leaves; roots and proofs at past sizes match the
 // reference; checkpoints are signed once per size; the signing record refuses a second digest; a
 // duplicate or a failing acceptance records nothing new.
+#include <sqlite3.h>
+
 #include <gtest/gtest.h>
 
 #include "han/registry/integrity.h"
@@ -144,4 +146,14 @@ TEST_F(LogTest, DomainIsPinned) {
   auto ro = Registry::open_read_only(dir.file("r.db")).value();
   EXPECT_EQ(ro->config().domain.chain_id, cfg.domain.chain_id);
   EXPECT_EQ(ro->log_size().value(), 0u);
+}
+
+TEST(Migrations, RefusesNewerSchema) {
+  TempDir dir;
+  { ASSERT_TRUE(Registry::open(dir.file("r.db"), test_config()).ok()); }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(dir.file("r.db").c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA user_version = 99", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  EXPECT_EQ(Registry::open(dir.file("r.db"), test_config()).error().code, "schema_too_new");
 }
