@@ -4,3 +4,8 @@
 han_add_gtest(hanctl_crypto_tests SOURCES test_cli_crypto.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hanctl_crypto_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(hanctl_crypto_tests hanctl)
+
+# hanctl zoo (the labelled motion zoo), run as a child process.
+han_add_gtest(hanctl_zoo_tests SOURCES test_cli_zoo.cpp LIBS han::validator LABELS fast)
+target_compile_definitions(hanctl_zoo_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
+add_dependencies(hanctl_zoo_tests hanctl)

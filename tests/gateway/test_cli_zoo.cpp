@@ -1,0 +1,85 @@
+// hanctl zoo, run as a user would (a child process): every zoo motion written with its label, files that
+// the readers accept (except the NaN fake, which they must refuse), and clean errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "han/validator/motion_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class CliZoo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("hanctl_zoo_" + std::to_string(getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  int hanctl(const std::string& args) {
+    const std::string cmd = std::string("'") + HANCTL + "' " + args + " >'" + (dir_ / "stdout").string() + "' 2>'" +
+                            (dir_ / "stderr").string() + "'";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliZoo, WritesEveryMotionWithItsLabel) {
+  const fs::path out = dir_ / "zoo";
+  ASSERT_EQ(hanctl("zoo --out '" + out.string() + "' --format csv"), 0) << slurp(dir_ / "stderr");
+  const auto labels = nlohmann::json::parse(slurp(out / "labels.json"));
+  ASSERT_TRUE(labels.is_array());
+  int feasible = 0, fakes = 0, refused = 0;
+  han::validator::MotionLimits limits;
+  for (const auto& l : labels) {
+    const std::string label = l.at("label");
+    ASSERT_TRUE(label == "feasible" || label == "fake") << label;
+    (label == "feasible" ? feasible : fakes)++;
+    EXPECT_FALSE(l.at("description").get<std::string>().empty());
+    auto m = han::validator::parse_motion_csv(slurp(out / l.at("file").get<std::string>()), 30.0, limits);
+    EXPECT_EQ(m.ok(), !l.at("invalid_input").get<bool>()) << l.at("name");
+    if (!m.ok()) {
+      ++refused;
+      EXPECT_EQ(m.error().code, "motion_non_finite");
+    } else {
+      EXPECT_EQ(m->frames.size(), l.at("frames").get<std::size_t>());
+    }
+  }
+  EXPECT_EQ(feasible, 13);
+  EXPECT_GE(fakes, 13);
+  EXPECT_EQ(refused, 1);
+}
+
+TEST_F(CliZoo, JsonFormatAndErrors) {
+  const fs::path out = dir_ / "zoo";
+  ASSERT_EQ(hanctl("zoo --out '" + out.string() + "' --format json"), 0) << slurp(dir_ / "stderr");
+  auto walk = han::validator::parse_motion_json(slurp(out / "walk_0.5.json"), han::validator::MotionLimits{});
+  ASSERT_TRUE(walk.ok()) << walk.error().code;
+  EXPECT_TRUE(walk->has_contacts());
+  EXPECT_NE(hanctl("zoo --out '" + out.string() + "' --format xml"), 0);
+  EXPECT_NE(hanctl("zoo"), 0);
+  EXPECT_NE(hanctl("zoo --out '" + out.string() + "' --robot no_such_robot"), 0);
+  EXPECT_NE(slurp(dir_ / "stderr").find("robot"), std::string::npos);
+  EXPECT_EQ(hanctl("zoo --help"), 0);
+}
+
+}  // namespace
