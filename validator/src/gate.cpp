@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "gate_reference.h"
+#include "han/validator/tracking_reference.h"
 #include "han/validator/motion_io.h"
 
 namespace han::validator {

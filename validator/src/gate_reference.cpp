@@ -1,4 +1,4 @@
-#include "gate_reference.h"
+#include "han/validator/tracking_reference.h"
 
 #include <algorithm>
 #include <cmath>

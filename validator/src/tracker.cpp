@@ -99,7 +99,6 @@ Result<TrackerConfig> tracker_config_from_json(const nlohmann::json& j, const st
   f.number("com_kd", c.com_kd, 0, 1e4);
   f.number("rot_kp", c.rot_kp, 0, 1e5);
   f.number("rot_kd", c.rot_kd, 0, 1e4);
-  f.number("balance_gain", c.balance_gain, 0, 100);
   if (auto e = f.finish()) return *e;
   return c;
 }
@@ -110,7 +109,7 @@ nlohmann::json to_json(const TrackerConfig& c) {
           {"outer_rate_hz", c.outer_rate_hz}, {"assist_budget", c.assist_budget},
           {"assist_torque_arm_m", c.assist_torque_arm_m}, {"com_kp", c.com_kp},
           {"com_kd", c.com_kd},               {"rot_kp", c.rot_kp},
-          {"rot_kd", c.rot_kd},               {"balance_gain", c.balance_gain}};
+          {"rot_kd", c.rot_kd}};
 }
 
 std::unique_ptr<TrackingController> make_residual_force_tracker(const Robot& robot, const TrackerConfig& c) {

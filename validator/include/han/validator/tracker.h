@@ -20,14 +20,13 @@ struct TrackerConfig {
   double damping_ratio = 0.3;      ///< joint damping relative to critical (using each dof's inertia)
   double feedforward_gain = 1.0;   ///< scale on the contact-consistent feedforward torques (0 = none)
   double pd_rate_hz = 500;         ///< joint PD rate (= physics rate; timestep 1/pd_rate_hz)
-  double outer_rate_hz = 50;       ///< assist wrench and balance terms updated at this rate
+  double outer_rate_hz = 50;       ///< assist wrench updated at this rate (held between updates)
   double assist_budget = 0.5;      ///< B: ‖assist force‖ ≤ B·m·g
   double assist_torque_arm_m = 0.5;  ///< ‖assist torque‖ ≤ B·m·g·arm
   double com_kp = 100;             ///< assist force = m·(kp·Δc + kd·Δċ), 1/s²
   double com_kd = 20;              ///< 1/s
   double rot_kp = 100;             ///< assist torque = I·(kp·Δθ + kd·Δω), 1/s², whole-body inertia I
   double rot_kd = 20;              ///< 1/s
-  double balance_gain = 0.0;       ///< capture-point feedback into the stance-leg torques (0 = off)
 };
 
 /// Reads a TrackerConfig from JSON; every field optional, unknown fields are an error.

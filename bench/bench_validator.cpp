@@ -1,0 +1,68 @@
+// The gate's speed on the zoo's walking motion: real-time factor (simulated s per wall s) of a full gate
+// run, and its ratio to a bare mj_step loop of the same model and timestep (same number of steps, from
+// the same first state, zero torques) measured in the same run. Usage: bench_validator [motion] [seconds]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "han/validator/gate.h"
+#include "han/validator/zoo.h"
+
+namespace hv = han::validator;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Wall seconds for `steps` plain mj_step calls from the motion's first frame.
+double bare_loop(const mjModel* m, const hv::Motion& motion, const hv::Robot& robot, long steps) {
+  hv::DataPtr d = hv::make_data(m);
+  const auto& f = motion.frames.front();
+  for (int k = 0; k < 3; ++k) d->qpos[k] = f.root_pos[static_cast<std::size_t>(k)];
+  for (int k = 0; k < 4; ++k) d->qpos[3 + k] = f.root_quat_wxyz[static_cast<std::size_t>(k)];
+  for (std::size_t j = 0; j < f.joints.size(); ++j) d->qpos[robot.joint_qpos_adr[j]] = f.joints[j];
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long s = 0; s < steps; ++s) mj_step(m, d.get());
+  return seconds_since(t0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string name = argc > 1 ? argv[1] : "walk_0.5";
+  const double seconds = argc > 2 ? std::atof(argv[2]) : 10.0;
+  auto robot = hv::load_robot(HAN_SOURCE_DIR "/robots", "unitree_g1");
+  auto config = hv::load_gate_config(HAN_SOURCE_DIR "/config/gate.json");
+  if (!robot || !config) {
+    std::fprintf(stderr, "cannot load robot or config\n");
+    return 1;
+  }
+  auto gate = hv::Gate::create(*robot, *config).value();
+  auto motion = hv::make_feasible(*robot, name, seconds);
+  if (!motion) {
+    std::fprintf(stderr, "%s: %s\n", name.c_str(), motion.error().detail.c_str());
+    return 1;
+  }
+  double best_gate = 1e300, sim_s = 0;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = gate.run(*motion, hv::GateOptions{.assist_budget = std::nullopt, .keep_series = false});
+    best_gate = std::min(best_gate, seconds_since(t0));
+    sim_s = r->sim_seconds;
+  }
+  const mjModel* m = gate.robot().model.get();
+  const long steps = std::lround(sim_s / m->opt.timestep);
+  double best_bare = 1e300;
+  for (int rep = 0; rep < 3; ++rep) best_bare = std::min(best_bare, bare_loop(m, *motion, gate.robot(), steps));
+  std::printf("motion %s: %.2f s simulated (%ld steps of %.4f s)\n", name.c_str(), sim_s, steps, m->opt.timestep);
+  std::printf("gate run (stage 1 + reference + stage 2 + bands): %.3f s wall, real-time factor %.1f\n", best_gate,
+              sim_s / best_gate);
+  std::printf("bare mj_step loop, same model and steps:          %.3f s wall, real-time factor %.1f\n", best_bare,
+              sim_s / best_bare);
+  std::printf("gate / bare mj_step: %.2f×\n", best_gate / best_bare);
+  return 0;
+}

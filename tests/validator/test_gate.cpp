@@ -1,0 +1,173 @@
+// The gate end to end on short motions, its config, bands and validatorId.
+#include <gtest/gtest.h>
+
+#include "han/validator/bands.h"
+#include "han/validator/motion_io.h"
+#include "han/validator/report.h"
+#include "test_gate_util.h"
+
+namespace han::validator {
+namespace {
+
+using testing::default_config;
+using testing::default_gate;
+using testing::feasible;
+using testing::g1;
+
+TEST(Bands, FollowSpecOrder) {
+  BandConfig c;
+  BandInput in;
+  in.survived = true;
+  in.tracked_s = 10;
+  in.mpjpe_mm = 30;
+  in.foot_skate_cm_s = 2;
+  EXPECT_EQ(assign_band(in, c).band, 5);
+  EXPECT_EQ(assign_band(in, c).name, "A");
+  in.mpjpe_mm = 60;
+  EXPECT_EQ(assign_band(in, c).band, 4);
+  in.foot_skate_cm_s = 9;
+  EXPECT_EQ(assign_band(in, c).band, 3);
+  in.survived = false;
+  in.tracked_s = 1.5;
+  EXPECT_EQ(assign_band(in, c).band, 1);
+  in.tracked_s = 2.5;
+  EXPECT_EQ(assign_band(in, c).band, 2);
+  in.tracked_s = 0.5;
+  EXPECT_EQ(assign_band(in, c).band, 0);
+}
+
+TEST(Bands, RejectRules) {
+  BandConfig c;
+  BandInput in;
+  in.survived = true;
+  in.tracked_s = 10;
+  in.foot_skate_cm_s = 21;
+  EXPECT_EQ(assign_band(in, c).band, 0);
+  in.foot_skate_cm_s = 0;
+  in.kinematic_violations = {"joint_limit at frame 3"};
+  const BandVerdict v = assign_band(in, c);
+  EXPECT_EQ(v.band, 0);
+  ASSERT_FALSE(v.reasons.empty());
+  EXPECT_NE(v.reasons[0].find("joint_limit"), std::string::npos);
+  in.kinematic_violations.clear();
+  in.residual_g_mean = c.reject_max_residual_mean_g + 0.01;
+  EXPECT_EQ(assign_band(in, c).band, 0);
+  in.residual_g_mean = 0;
+  in.residual_g_peak = c.reject_max_residual_peak_g + 0.01;
+  EXPECT_EQ(assign_band(in, c).band, 0);
+}
+
+TEST(Bands, OptionalAssistLimitForAandB) {
+  BandConfig c;
+  c.ab_max_assist_g = 0.05;
+  BandInput in;
+  in.survived = true;
+  in.tracked_s = 10;
+  in.assist_g_mean = 0.1;
+  EXPECT_EQ(assign_band(in, c).band, 3);
+  in.assist_g_mean = 0.01;
+  EXPECT_EQ(assign_band(in, c).band, 5);
+}
+
+TEST(GateConfig, DefaultFileParsesAndUnknownFieldsFail) {
+  const GateConfig c = default_config();
+  EXPECT_GT(c.tracker.kp_per_limit, 0);
+  auto bad = gate_config_from_json(nlohmann::json{{"tracker", {{"kp_per_limt", 3}}}});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().code, "config_invalid");
+  EXPECT_EQ(bad.error().field, "tracker.kp_per_limt");
+  auto range = gate_config_from_json(nlohmann::json{{"fall", {{"max_height_dev_m", -1}}}});
+  ASSERT_FALSE(range.ok());
+  EXPECT_EQ(range.error().field, "fall.max_height_dev_m");
+  auto s1 = gate_config_from_json(nlohmann::json{{"stage1", {{"max_root_speed_m_s", 4.5}}}});
+  ASSERT_TRUE(s1.ok());
+  EXPECT_EQ(s1->stage1.max_root_speed_m_s, 4.5);
+}
+
+TEST(ValidatorId, ChangesWithEveryPart) {
+  const Gate& gate = default_gate();
+  const ValidatorIdParts base = gate.validator_id();
+  EXPECT_EQ(base.mujoco_version, mj_versionString());
+  EXPECT_EQ(base.id, gate.validator_id().id);
+  EXPECT_NE(base.id, gate.validator_id(0.0).id);  // the budget is a parameter
+  GateConfig c = default_config();
+  c.tracker.kp_per_limit += 1;
+  EXPECT_NE(base.id, Gate::create(g1(), c).value().validator_id().id);
+  c = default_config();
+  c.bands.a_max_mpjpe_mm += 1;
+  EXPECT_NE(base.id, Gate::create(g1(), c).value().validator_id().id);
+  Bytes other = g1().model_bytes;
+  other.push_back(' ');
+  EXPECT_NE(make_validator_id("unitree_g1", other, to_json(default_config())).id,
+            make_validator_id("unitree_g1", g1().model_bytes, to_json(default_config())).id);
+  const nlohmann::json j = to_json(base);
+  EXPECT_EQ(j.at("validatorId"), base.id.hex());
+  EXPECT_TRUE(j.at("params").contains("tracker"));
+}
+
+TEST(Gate, StandingPassesWithBandA) {
+  auto r = default_gate().run(feasible("stand", 3.0));
+  ASSERT_TRUE(r.ok()) << r.error().detail;
+  EXPECT_TRUE(r->survived);
+  EXPECT_EQ(r->band, 5) << (r->reasons.empty() ? "" : r->reasons[0]);
+  EXPECT_LT(r->mpjpe_mm, 10);
+  EXPECT_DOUBLE_EQ(r->tracked_s, r->duration_s);
+  EXPECT_EQ(r->episode_hash, episode_hash(feasible("stand", 3.0)).hex());
+  EXPECT_EQ(r->validator_id, default_gate().validator_id().id.hex());
+  const nlohmann::json j = to_json(*r);
+  for (const char* k : {"survived", "tracked_s", "mpjpe_mm", "foot_skate_cm_s", "residual_g_mean", "residual_g_peak",
+                        "assist_g_mean", "assist_g_peak", "band", "band_name", "reasons", "episode_hash",
+                        "validator_id", "sim_seconds", "wall_seconds"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+}
+
+TEST(Gate, TeleportFailsInTheWorldFrame) {
+  // Stage 1's root checks are switched off here so that stage 2 alone must catch it.
+  GateConfig c = default_config();
+  c.stage1.max_root_speed_m_s = 1e3;
+  c.stage1.max_root_acc_m_s2 = 1e5;
+  c.bands.reject_max_residual_mean_g = 100;
+  c.bands.reject_max_residual_peak_g = 100;
+  const Gate gate = Gate::create(g1(), c).value();
+  auto r = gate.run(make_teleport(feasible("stand", 4.0), 2.0, {0.6, 0.0, 0.0}));
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->survived);
+  EXPECT_EQ(r->fall_reason, "fall_drift");
+  EXPECT_NEAR(r->tracked_s, 2.0, 0.1);
+}
+
+TEST(Gate, FloatingRootFailsEvenAtTheDefaultBudget) {
+  GateConfig c = default_config();
+  c.bands.reject_max_residual_peak_g = 100;
+  const Gate gate = Gate::create(g1(), c).value();
+  auto r = gate.run(make_floating(feasible("stand", 5.0), 2.0, 1.0, 0.3));
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->survived);
+  EXPECT_EQ(r->fall_reason, "fall_height");
+}
+
+TEST(Gate, RefusesAMotionForAnotherRobot) {
+  Motion m = feasible("stand", 1.0);
+  for (auto& f : m.frames) f.joints.pop_back();
+  m.joint_count -= 1;
+  auto r = default_gate().run(m);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, "motion_joint_count");
+}
+
+TEST(Report, CsvHasOneRowPerFrameAndSvgPlots) {
+  auto r = default_gate().run(feasible("stand", 1.0));
+  ASSERT_TRUE(r.ok());
+  const std::string csv = series_csv(*r, g1().profile.joints);
+  const auto rows = static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n'));
+  EXPECT_EQ(rows, r->stage2.frames.size() + 1);
+  EXPECT_NE(csv.find("tau_left_knee_joint"), std::string::npos);
+  EXPECT_EQ(r->stage2.frames.size(), 31u);  // 1 s at 30 fps, both ends
+  const std::string svg = series_svg(*r);
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("<polyline"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace han::validator

@@ -1,0 +1,109 @@
+// The built-in tracker and stage 2 on hand-made references, and the controller interface.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "han/validator/gate.h"
+#include "han/validator/tracking_reference.h"
+#include "test_gate_util.h"
+
+namespace han::validator {
+namespace {
+
+using testing::default_config;
+using testing::feasible;
+using testing::g1;
+
+// A stand-in controller: no torques at all (a limp robot must fall).
+class LimpController final : public TrackingController {
+ public:
+  void reset(const mjModel* /*m*/, const TrackingReference& /*ref*/) override {}
+  void compute(const mjModel* m, const mjData* /*d*/, int /*step*/, ControlOutput& out) override {
+    out.torque.assign(static_cast<std::size_t>(m->nu), 0.0);
+  }
+  std::string name() const override { return "limp"; }
+  nlohmann::json params() const override { return nlohmann::json::object(); }
+};
+
+// The gate's tracking reference for a motion, built as the gate builds it.
+struct Prepared {
+  ModelPtr model;
+  TrackingReference ref;
+};
+
+Prepared prepare(const Motion& motion) {
+  Prepared p;
+  mjModel* copy = mj_copyModel(nullptr, g1().model.get());
+  p.model = ModelPtr(copy, ModelDeleter{});
+  const Stage1Config s1c;
+  const Stage1Result s1 = run_stage1(g1(), motion, s1c).value();
+  p.ref = build_tracking_reference(g1(), p.model.get(), motion, s1, s1c).value();
+  return p;
+}
+
+TEST(Tracker, HoldsStandingUnderPurePhysics) {
+  const Prepared p = prepare(feasible("stand", 4.0));
+  TrackerConfig c = default_config().tracker;
+  c.assist_budget = 0;
+  auto ctl = make_residual_force_tracker(g1(), c);
+  auto r = run_stage2(g1(), p.model.get(), p.ref, *ctl, FallCriterion{}, 30);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r->survived) << r->fall_reason;
+  EXPECT_LT(r->mpjpe_mm, 5);
+  EXPECT_EQ(r->assist_g_peak, 0.0);
+  for (double ratio : r->peak_torque_ratio) EXPECT_LE(ratio, 1.0 + 1e-12);
+}
+
+TEST(Tracker, LimpRobotFallsByHeight) {
+  const Prepared p = prepare(feasible("stand", 4.0));
+  LimpController limp;
+  auto r = run_stage2(g1(), p.model.get(), p.ref, limp, FallCriterion{}, 30);
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->survived);
+  EXPECT_EQ(r->fall_reason, "fall_height");
+  EXPECT_LT(r->tracked_s, 2.0);
+  EXPECT_GT(r->tracked_s, 0.1);
+}
+
+TEST(Tracker, AssistIsBoundedByTheBudget) {
+  // A reference that rises 0.4 m off the floor: the assist saturates at B·m·g and the robot falls behind.
+  Motion m = make_floating(feasible("stand", 4.0), 1.0, 2.0, 0.4);
+  const Prepared p = prepare(m);
+  for (double budget : {0.1, 0.3}) {
+    TrackerConfig c = default_config().tracker;
+    c.assist_budget = budget;
+    auto ctl = make_residual_force_tracker(g1(), c);
+    auto r = run_stage2(g1(), p.model.get(), p.ref, *ctl, FallCriterion{}, 30);
+    ASSERT_TRUE(r.ok());
+    EXPECT_FALSE(r->survived);
+    EXPECT_LE(r->assist_g_peak, budget + 1e-9);
+    EXPECT_GT(r->assist_g_peak, 0.9 * budget);
+  }
+}
+
+TEST(Tracker, UnstableSimulationIsAFailureNotACrash) {
+  Prepared p = prepare(feasible("stand", 2.0));
+  // A NaN in the reference's velocities poisons the initial state: MuJoCo warns and resets.
+  p.ref.qvel[7] = std::nan("");
+  TrackerConfig c = default_config().tracker;
+  auto ctl = make_residual_force_tracker(g1(), c);
+  auto r = run_stage2(g1(), p.model.get(), p.ref, *ctl, FallCriterion{}, 30);
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->survived);
+  EXPECT_EQ(r->fall_reason.rfind("unstable_", 0), 0u) << r->fall_reason;
+}
+
+TEST(TrackerConfig, RoundTripsThroughJson) {
+  TrackerConfig c;
+  c.kp_per_limit = 3.5;
+  c.assist_budget = 0.25;
+  auto back = tracker_config_from_json(to_json(c));
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(to_json(*back), to_json(c));
+  auto ctl = make_residual_force_tracker(g1(), c);
+  EXPECT_EQ(ctl->name(), "residual_force_tracker");
+  EXPECT_EQ(ctl->params(), to_json(c));
+}
+
+}  // namespace
+}  // namespace han::validator
