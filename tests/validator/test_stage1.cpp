@@ -220,6 +220,15 @@ TEST_F(Stage1, LyingOnTheFloorIsSupportedByTheBody) {
   EXPECT_GT(run(m, feet_only).residual_g_mean, 0.2);
 }
 
+TEST_F(Stage1, NanInAHandBuiltMotionIsAViolation) {
+  Motion m = standing(1.0);
+  m.frames[7].joints[2] = NAN;  // bypasses the reader, as a generator might
+  m.frames[9].root_pos[0] = NAN;
+  const Stage1Result r = run(m);
+  EXPECT_TRUE(has(r, "non_finite", 7)) << all(r);
+  EXPECT_TRUE(has(r, "non_finite", 9)) << all(r);
+}
+
 TEST_F(Stage1, SlidingWithPlantedFeetSkates) {
   // Root moving at 1 m/s along x after a 0.3 s ramp from t = 0.5 s, joints as planted.
   const Motion m = standing(3.0, [](MotionFrame& f, double t) {

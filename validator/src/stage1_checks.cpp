@@ -90,6 +90,10 @@ void check_root(const Motion& motion, const Stage1Config& c, ViolationLog& log) 
   const double min_up = std::cos(c.max_root_tilt_deg * M_PI / 180.0);
   for (std::size_t i = 0; i < fr.size(); ++i) {
     const auto& q = fr[i].root_quat_wxyz;
+    bool finite = true;
+    for (double v : fr[i].root_pos) finite = finite && std::isfinite(v);
+    for (double v : q) finite = finite && std::isfinite(v);
+    if (!finite) log.add("non_finite", -1, static_cast<int>(i), "root position or orientation");
     const double up = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);  // world z of the root's z axis
     if (up < min_up)
       log.add("upside_down", 0, static_cast<int>(i),

@@ -17,8 +17,9 @@
 //
 // CSV (LAFAN1→G1 convention): no header, one frame per line, comma-separated, `x,y,z,qx,qy,qz,qw` (note
 // xyzw) then the joints; fps is not in the file (30 unless told). Extension: 4 trailing 0/1 columns are
-// the contact flags [lh, lt, rh, rt] (so a row has 7+J or 7+J+4 columns, the same in every row). Blank
-// lines and a trailing newline are ignored; `\r\n` is accepted.
+// the contact flags [lh, lt, rh, rt] (so a row has 7+J or 7+J+4 columns, the same in every row; with
+// MotionLimits::expected_joints = 0 there is no telling, and every column after the 7th is a joint).
+// Blank lines and a trailing newline are ignored; `\r\n` is accepted.
 //
 // Error codes (Error::code; Error::field names the place):
 //   motion_parse_error      malformed JSON / number, wrong JSON type       field: JSON path or "row R, column C"
