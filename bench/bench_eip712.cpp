@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
 
   // 256 signatures to recover, so recovery does not see one input only.
   std::vector<std::pair<han::Bytes32, han::Signature>> signed_digests;
-  for (std::uint64_t i = 0; i < 256; ++i) signed_digests.emplace_back(digest_for(i), han::sign_digest(key, digest_for(i)));
+  for (std::uint64_t i = 0; i < 256; ++i)
+    signed_digests.emplace_back(digest_for(i), han::sign_digest(key, digest_for(i)));
 
   double bare_recover = rate(seconds, [&](std::uint64_t i) {
     const auto& [d, sig] = signed_digests[i % signed_digests.size()];

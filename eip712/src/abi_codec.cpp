@@ -94,7 +94,8 @@ Result<Bytes> encode_elementary(const AbiType& t, const AbiValue& v, const std::
     case Kind::kFixedBytes: {
       const Bytes* b = std::get_if<Bytes>(&v.v);
       if (!b) return mismatch("expected bytes", path);
-      if (b->size() != t.size) return make_error("invalid_length", "expected " + std::to_string(t.size) + " bytes", path);
+      if (b->size() != t.size)
+        return make_error("invalid_length", "expected " + std::to_string(t.size) + " bytes", path);
       return padded(*b, false);
     }
     case Kind::kBytes: {

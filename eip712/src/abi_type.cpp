@@ -36,8 +36,9 @@ std::optional<AbiType> elementary(std::string_view s) {
   if (s == "bytes") return make(Kind::kBytes);
   if (s == "uint") return make(Kind::kUint);  // Solidity aliases; canonical() writes uint256/int256
   if (s == "int") return make(Kind::kInt);
-  for (auto [prefix, kind] : {std::pair{std::string_view("uint"), Kind::kUint}, std::pair{std::string_view("int"), Kind::kInt},
-                              std::pair{std::string_view("bytes"), Kind::kFixedBytes}}) {
+  for (auto [prefix, kind] :
+       {std::pair{std::string_view("uint"), Kind::kUint}, std::pair{std::string_view("int"), Kind::kInt},
+        std::pair{std::string_view("bytes"), Kind::kFixedBytes}}) {
     if (!s.starts_with(prefix)) continue;
     auto n = size_suffix(s.substr(prefix.size()));
     if (!n) return std::nullopt;

@@ -15,6 +15,9 @@ Status check_domain(const json& domain, const Domain& expected) {
   auto mismatch = [](const char* field) {
     return make_error("domain_mismatch", "domain differs from the configured one", std::string("domain.") + field);
   };
+  for (const char* key : {"name", "version", "chainId", "verifyingContract"})
+    if (!domain.contains(key))
+      return make_error("missing_field", "the oracle domain needs all four fields", std::string("domain.") + key);
   if (domain["name"] != expected.name) return mismatch("name");
   if (domain["version"] != expected.version) return mismatch("version");
   auto chain = detail::parse_integer(domain["chainId"], "domain.chainId");
@@ -30,7 +33,11 @@ Status check_domain(const json& domain, const Domain& expected) {
 Result<json> checked_message(const json& doc, const std::string& primary, const Domain& expected) {
   if (!doc.is_object() || !doc.contains("primaryType") || doc["primaryType"] != primary)
     return make_error("invalid_typed_data", "primaryType must be " + primary, "primaryType");
-  if (!doc.contains("types") || doc["types"] != detail::oracle_types_json(primary))
+  // EIP712Domain may be left out, as ethers does; the rest must be exactly the SPEC §3 definitions.
+  json expected_types = detail::oracle_types_json(primary);
+  if (doc.contains("types") && doc["types"].is_object() && !doc["types"].contains("EIP712Domain"))
+    expected_types.erase("EIP712Domain");
+  if (!doc.contains("types") || doc["types"] != expected_types)
     return make_error("invalid_type", "types must be exactly the SPEC §3 definitions of " + primary, "types");
   if (auto hashes = hash_typed_data(doc); !hashes) return hashes.error();
   if (auto st = check_domain(doc["domain"], expected); !st) return st.error();

@@ -137,9 +137,10 @@ json to_typed_data(const DeviceBinding& b, const Domain& d) {
 }
 
 json to_typed_data(const LogCheckpoint& c, const Domain& d) {
-  return document("LogCheckpoint",
-                  {{"treeSize", uint_json(c.tree_size)}, {"rootHash", c.root_hash.hex()}, {"timestamp", uint_json(c.timestamp)}},
-                  d);
+  return document(
+      "LogCheckpoint",
+      {{"treeSize", uint_json(c.tree_size)}, {"rootHash", c.root_hash.hex()}, {"timestamp", uint_json(c.timestamp)}},
+      d);
 }
 
 Bytes32 struct_hash(const MotionAttestation& a) {
@@ -180,8 +181,12 @@ Bytes32 struct_hash(const LogCheckpoint& c) {
   return keccak256(enc);
 }
 
-Bytes32 digest(const MotionAttestation& a, const Domain& d) { return eip712_digest(domain_separator(d), struct_hash(a)); }
-Bytes32 digest(const EpisodeSubmission& s, const Domain& d) { return eip712_digest(domain_separator(d), struct_hash(s)); }
+Bytes32 digest(const MotionAttestation& a, const Domain& d) {
+  return eip712_digest(domain_separator(d), struct_hash(a));
+}
+Bytes32 digest(const EpisodeSubmission& s, const Domain& d) {
+  return eip712_digest(domain_separator(d), struct_hash(s));
+}
 Bytes32 digest(const DeviceBinding& b, const Domain& d) { return eip712_digest(domain_separator(d), struct_hash(b)); }
 Bytes32 digest(const LogCheckpoint& c, const Domain& d) { return eip712_digest(domain_separator(d), struct_hash(c)); }
 

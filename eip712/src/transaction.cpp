@@ -17,15 +17,9 @@ std::vector<Item> unsigned_fields(const Eip1559Transaction& t) {
     for (const auto& k : e.storage_keys) keys.push_back(Item::bytes_of(k.view()));
     access.push_back(Item::list({Item::bytes_of(e.address.view()), Item::list(std::move(keys))}));
   }
-  return {Item::uint(t.chain_id),
-          Item::uint(t.nonce),
-          Item::uint(t.max_priority_fee_per_gas),
-          Item::uint(t.max_fee_per_gas),
-          Item::uint(t.gas_limit),
-          t.to ? Item::bytes_of(t.to->view()) : Item::bytes({}),
-          Item::uint(t.value),
-          Item::bytes(t.data),
-          Item::list(std::move(access))};
+  return {Item::uint(t.chain_id),        Item::uint(t.nonce),     Item::uint(t.max_priority_fee_per_gas),
+          Item::uint(t.max_fee_per_gas), Item::uint(t.gas_limit), t.to ? Item::bytes_of(t.to->view()) : Item::bytes({}),
+          Item::uint(t.value),           Item::bytes(t.data),     Item::list(std::move(access))};
 }
 
 Bytes typed(const std::vector<Item>& fields) {

@@ -42,7 +42,8 @@ Result<std::vector<FieldDef>> parse_fields(const std::string& name, const nlohma
       return type_error("invalid_type", "a field must be exactly {\"name\": string, \"type\": string}", at);
     FieldDef def{f["name"].get<std::string>(), f["type"].get<std::string>()};
     if (!is_identifier(def.name)) return type_error("invalid_type", "field name is not an identifier", at);
-    if (!seen.insert(def.name).second) return type_error("invalid_type", "duplicate field name", where + "." + def.name);
+    if (!seen.insert(def.name).second)
+      return type_error("invalid_type", "duplicate field name", where + "." + def.name);
     fields.push_back(std::move(def));
   }
   return fields;

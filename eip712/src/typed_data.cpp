@@ -14,10 +14,10 @@ using nlohmann::json;
 // The EIP712Domain fields ethers knows, in the only order ethers will hash them. Documents must use a subset
 // in this order with these types, so that ethers, eth-sig-util and viem all hash the same domain.
 constexpr std::array<std::pair<const char*, const char*>, 5> kDomainFields = {{{"name", "string"},
-                                                                                {"version", "string"},
-                                                                                {"chainId", "uint256"},
-                                                                                {"verifyingContract", "address"},
-                                                                                {"salt", "bytes32"}}};
+                                                                               {"version", "string"},
+                                                                               {"chainId", "uint256"},
+                                                                               {"verifyingContract", "address"},
+                                                                               {"salt", "bytes32"}}};
 
 const char* canonical_domain_type(const std::string& name) {
   for (const auto& [n, t] : kDomainFields)

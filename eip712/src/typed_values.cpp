@@ -26,9 +26,12 @@ std::optional<BigInt> parse_integer_text(std::string_view s) {
   BigInt v = 0;
   for (char c : s) {
     int d = -1;
-    if (c >= '0' && c <= '9') d = c - '0';
-    else if (hex && c >= 'a' && c <= 'f') d = c - 'a' + 10;
-    else if (hex && c >= 'A' && c <= 'F') d = c - 'A' + 10;
+    if (c >= '0' && c <= '9')
+      d = c - '0';
+    else if (hex && c >= 'a' && c <= 'f')
+      d = c - 'a' + 10;
+    else if (hex && c >= 'A' && c <= 'F')
+      d = c - 'A' + 10;
     if (d < 0) return std::nullopt;
     v = v * (hex ? 16 : 10) + d;
   }
@@ -63,9 +66,9 @@ std::optional<AtomicType> parse_atomic(std::string_view type) {
 
 Result<BigInt> parse_integer(const nlohmann::json& value, const std::string& path) {
   if (value.is_number_integer()) {
-    bool in_range = value.is_number_unsigned() ? value.get<std::uint64_t>() <= std::uint64_t(kMaxSafeInteger)
-                                               : value.get<std::int64_t>() >= -kMaxSafeInteger &&
-                                                     value.get<std::int64_t>() <= kMaxSafeInteger;
+    bool in_range = value.is_number_unsigned()
+                        ? value.get<std::uint64_t>() <= std::uint64_t(kMaxSafeInteger)
+                        : value.get<std::int64_t>() >= -kMaxSafeInteger && value.get<std::int64_t>() <= kMaxSafeInteger;
     if (!in_range)
       return value_error("invalid_value", "integer beyond 2^53-1 must be given as a decimal or hex string", path);
     return value.is_number_unsigned() ? BigInt(value.get<std::uint64_t>()) : BigInt(value.get<std::int64_t>());

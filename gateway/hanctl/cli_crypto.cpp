@@ -13,7 +13,8 @@ namespace {
 using nlohmann::json;
 
 json hashes_json(const han::eip712::TypedDataHashes& h) {
-  return {{"domainSeparator", h.domain_separator.hex()}, {"structHash", h.struct_hash.hex()}, {"digest", h.digest.hex()}};
+  return {
+      {"domainSeparator", h.domain_separator.hex()}, {"structHash", h.struct_hash.hex()}, {"digest", h.digest.hex()}};
 }
 
 json sign_json(const json& doc, const han::PrivateKey& key) {
@@ -47,15 +48,16 @@ void keygen(const std::string& out, std::uint64_t n, const std::string& password
   params.n = n;
   if (auto st = han::eip712::check_scrypt_params(params); !st) throw ExitError{2, "--scrypt-n: " + st.error().detail};
   if (std::filesystem::exists(out)) throw ExitError{2, out + " exists already; refusing to overwrite a key"};
-  SecretString pw = password_file.empty() ? prompt_password("New keystore password: ", true)
-                                          : read_password_file(password_file);
+  SecretString pw =
+      password_file.empty() ? prompt_password("New keystore password: ", true) : read_password_file(password_file);
   han::PrivateKey key = han::PrivateKey::generate();
   write_new_private_file(out, han::eip712::encrypt_keystore(key, pw.view(), params).dump(2) + "\n");
   std::cout << key.address().checksummed() << "\n";
 }
 
 void add_keygen(CLI::App& app) {
-  auto* cmd = app.add_subcommand("keygen", "Create a new secp256k1 key in a V3 keystore file (mode 0600); prints its address");
+  auto* cmd =
+      app.add_subcommand("keygen", "Create a new secp256k1 key in a V3 keystore file (mode 0600); prints its address");
   auto out = std::make_shared<std::string>();
   auto n = std::make_shared<std::uint64_t>(han::eip712::ScryptParams{}.n);
   auto pw = std::make_shared<std::string>();
@@ -66,7 +68,8 @@ void add_keygen(CLI::App& app) {
 }
 
 void add_hash_typed(CLI::App& app) {
-  auto* cmd = app.add_subcommand("hash-typed", "Print the EIP-712 domainSeparator, structHash and digest of typed data");
+  auto* cmd =
+      app.add_subcommand("hash-typed", "Print the EIP-712 domainSeparator, structHash and digest of typed data");
   auto file = std::make_shared<std::string>();
   auto batch = std::make_shared<bool>(false);
   cmd->add_option("FILE", *file, "eth_signTypedData_v4 JSON file, or - for stdin");

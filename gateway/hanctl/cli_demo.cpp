@@ -32,8 +32,8 @@ void create_dev_keystore(const fs::path& keystore, const fs::path& password_file
   han::secure_wipe(text.data(), text.size());
   han::PrivateKey key = han::PrivateKey::generate();
   write_new_private_file(keystore, han::eip712::encrypt_keystore(key, password.view()).dump(2) + "\n");
-  std::cerr << "demo: created development keystore " << keystore.string() << " (address "
-            << key.address().checksummed() << ")\n";
+  std::cerr << "demo: created development keystore " << keystore.string() << " (address " << key.address().checksummed()
+            << ")\n";
 }
 
 han::eip712::MotionAttestation sample_attestation() {

@@ -31,12 +31,14 @@ han::uint256 quantity(const json& tx, const char* key, bool required = true) {
 
 std::uint64_t quantity64(const json& tx, const char* key) {
   han::uint256 v = quantity(tx, key);
-  if (v > std::numeric_limits<std::uint64_t>::max()) throw ExitError{2, std::string("transaction: ") + key + " too large"};
+  if (v > std::numeric_limits<std::uint64_t>::max())
+    throw ExitError{2, std::string("transaction: ") + key + " too large"};
   return static_cast<std::uint64_t>(v);
 }
 
 han::Address address(const json& v, const std::string& what) {
-  auto a = v.is_string() ? han::Address::parse(v.get<std::string>()) : han::make_error("invalid_address", "not a string");
+  auto a =
+      v.is_string() ? han::Address::parse(v.get<std::string>()) : han::make_error("invalid_address", "not a string");
   if (!a) throw ExitError{2, "transaction: " + what + ": " + describe(a.error())};
   return *a;
 }
@@ -67,7 +69,8 @@ han::tx::Eip1559Transaction parse_tx(const json& tx) {
   if (tx.contains("to") && !tx["to"].is_null()) t.to = address(tx["to"], "to");
   t.value = quantity(tx, "value", false);
   if (tx.contains("data")) {
-    auto data = tx["data"].is_string() ? han::from_hex(tx["data"].get<std::string>()) : han::make_error("invalid_hex", "");
+    auto data =
+        tx["data"].is_string() ? han::from_hex(tx["data"].get<std::string>()) : han::make_error("invalid_hex", "");
     if (!data) throw ExitError{2, "transaction: data must be 0x-hex"};
     t.data = *data;
   }
@@ -78,7 +81,8 @@ han::tx::Eip1559Transaction parse_tx(const json& tx) {
 }  // namespace
 
 void register_tx_commands(CLI::App& app) {
-  auto* cmd = app.add_subcommand("tx-sign", "Sign an EIP-1559 transaction (JSON fields as in JSON-RPC); prints raw, hash, from");
+  auto* cmd = app.add_subcommand("tx-sign",
+                                 "Sign an EIP-1559 transaction (JSON fields as in JSON-RPC); prints raw, hash, from");
   auto file = std::make_shared<std::string>();
   auto keystore = std::make_shared<std::string>();
   auto pw = std::make_shared<std::string>();

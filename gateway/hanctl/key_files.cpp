@@ -46,7 +46,8 @@ SecretString read_tty_line(int fd, const std::string& prompt) {
   while (line.n < line.b.size() && read(fd, &c, 1) == 1 && c != '\n') line.b[line.n++] = c;
   c = 0;
   tcsetattr(fd, TCSAFLUSH, &old);
-  if (write(fd, "\n", 1) < 0) { /* the newline is cosmetic */ }
+  if (write(fd, "\n", 1) < 0) { /* the newline is cosmetic */
+  }
   return SecretString(strip_newline(line.view()));
 }
 
@@ -90,8 +91,8 @@ void require_mode_0600(const fs::path& path) {
   unsigned mode = st.st_mode & 0777;
   if (mode != 0600) {
     std::ostringstream msg;
-    msg << path.string() << " has mode 0" << std::oct << mode << "; keys must be mode 0600 (chmod 600 "
-        << path.string() << ")";
+    msg << path.string() << " has mode 0" << std::oct << mode << "; keys must be mode 0600 (chmod 600 " << path.string()
+        << ")";
     throw ExitError{2, msg.str()};
   }
 }

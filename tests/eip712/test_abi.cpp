@@ -71,7 +71,8 @@ TEST(Abi, SolidityDocExamples) {
              "0000000000000000000000000000000000000000000000000000000000000789"
              "000000000000000000000000000000000000000000000000000000000000000d"
              "48656c6c6f2c20776f726c642100000000000000000000000000000000000000");
-  round_trip(types({"uint256[][]", "string[]"}), {list({list({u(1), u(2)}), list({u(3)})}), list({str("one"), str("two"), str("three")})},
+  round_trip(types({"uint256[][]", "string[]"}),
+             {list({list({u(1), u(2)}), list({u(3)})}), list({str("one"), str("two"), str("three")})},
              "0x0000000000000000000000000000000000000000000000000000000000000040"
              "0000000000000000000000000000000000000000000000000000000000000140"
              "0000000000000000000000000000000000000000000000000000000000000002"
@@ -181,10 +182,10 @@ TEST(Abi, EventTopicsAndLogDecoding) {
   ASSERT_TRUE(ev.ok());
   EXPECT_EQ(ev->signature(), "Anchored(uint64,bytes32,string,address,string)");
   EXPECT_EQ(ev->topic0().hex(), "0xcd22139740c562e40d20cbc2ec0a18e4b7b724f3b7dabc3a22d9b89589db58db");
-  std::vector<Bytes32> topics = {ev->topic0(),
-                                 *Bytes32::from_hex("0x000000000000000000000000000000000000000000000000000000000000002a"),
-                                 *Bytes32::from_hex("0x0000000000000000000000002c7536e3605d9c16a7a3d7b1898e529396a65c23"),
-                                 *Bytes32::from_hex("0x8a054a34556acecf59ed48541d3d25286b6b65dbfc3e9b5d65f0cd162b3760e4")};
+  std::vector<Bytes32> topics = {
+      ev->topic0(), *Bytes32::from_hex("0x000000000000000000000000000000000000000000000000000000000000002a"),
+      *Bytes32::from_hex("0x0000000000000000000000002c7536e3605d9c16a7a3d7b1898e529396a65c23"),
+      *Bytes32::from_hex("0x8a054a34556acecf59ed48541d3d25286b6b65dbfc3e9b5d65f0cd162b3760e4")};
   Bytes data = *from_hex(
       "0xabababababababababababababababababababababababababababababababab"
       "0000000000000000000000000000000000000000000000000000000000000040"

@@ -58,7 +58,8 @@ TEST(Keystore, RoundTripWritesLowerCaseCrypto) {
   EXPECT_EQ(back->address(), key.address());
   EXPECT_EQ(decrypt_keystore(ks, "password").error().code, "wrong_password");
   // Fresh salt and iv every time.
-  EXPECT_NE(encrypt_keystore(key, "x", kFast)["crypto"]["ciphertext"], encrypt_keystore(key, "x", kFast)["crypto"]["ciphertext"]);
+  EXPECT_NE(encrypt_keystore(key, "x", kFast)["crypto"]["ciphertext"],
+            encrypt_keystore(key, "x", kFast)["crypto"]["ciphertext"]);
 }
 
 TEST(Keystore, TamperingAndMalformedFields) {

@@ -40,10 +40,10 @@ TEST(OracleTypes, RoundingHalfAwayFromZeroAndCaps) {
   EXPECT_EQ(quality_bps(1.7), 10000);
   EXPECT_EQ(quality_bps(-0.2), 0);
   PhysicsMetrics p = PhysicsMetrics::from_gate(false, 1.2345, 0.0125, 0.00005, 7.5, -0.1);
-  EXPECT_EQ(p.tracked_ms, 1235u);                        // 1234.5 → 1235
-  EXPECT_EQ(p.mpjpe_micrometers, 13u);                  // 12.5 → 13
-  EXPECT_EQ(p.foot_skate_micrometers_per_second, 1u);   // 0.5 → 1
-  EXPECT_EQ(p.residual_bps, 65535);                     // 75000 capped
+  EXPECT_EQ(p.tracked_ms, 1235u);                      // 1234.5 → 1235
+  EXPECT_EQ(p.mpjpe_micrometers, 13u);                 // 12.5 → 13
+  EXPECT_EQ(p.foot_skate_micrometers_per_second, 1u);  // 0.5 → 1
+  EXPECT_EQ(p.residual_bps, 65535);                    // 75000 capped
   EXPECT_EQ(p.assist_bps, 0);
   EXPECT_EQ(PhysicsMetrics::from_gate(true, std::nan(""), 0, 0, 0, 0).tracked_ms, 0u);
 }
@@ -122,6 +122,12 @@ TEST(OracleTypes, FromTypedDataIsStrict) {
   bad = doc;
   bad["types"]["PhysicsMetrics"][1]["type"] = "uint64";
   EXPECT_EQ(motion_attestation_from_typed_data(bad, d).error().code, "invalid_type");
+
+  bad = doc;
+  bad["types"].erase("EIP712Domain");  // allowed, as ethers leaves it out
+  EXPECT_TRUE(motion_attestation_from_typed_data(bad, d).ok());
+  bad["domain"].erase("version");
+  EXPECT_EQ(motion_attestation_from_typed_data(bad, d).error().field, "domain.version");
 
   Domain other = d;
   other.chain_id = 1;

@@ -14,7 +14,8 @@ Item s(const std::string& text) { return Item::bytes(Bytes(text.begin(), text.en
 std::string enc(const Item& i) { return to_hex(rlp::encode(i)); }
 
 PrivateKey test_key() {
-  return PrivateKey::from_bytes(*from_hex("0x4c0883a69102937d6231471b5dbb6204fe5129617082792ae468d01a3f362318")).value();
+  return PrivateKey::from_bytes(*from_hex("0x4c0883a69102937d6231471b5dbb6204fe5129617082792ae468d01a3f362318"))
+      .value();
 }
 
 tx::Eip1559Transaction sample_tx() {
@@ -26,8 +27,9 @@ tx::Eip1559Transaction sample_tx() {
   t.gas_limit = 100000;
   t.to = *Address::parse("0x5FbDB2315678afecb367f032d93F642f64180aa3");
   t.value = uint256("12345678901234567890");
-  t.data = *from_hex("0xa9059cbb0000000000000000000000002c7536e3605d9c16a7a3d7b1898e529396a65c23"
-                     "0000000000000000000000000000000000000000000000000000000000000001");
+  t.data = *from_hex(
+      "0xa9059cbb0000000000000000000000002c7536e3605d9c16a7a3d7b1898e529396a65c23"
+      "0000000000000000000000000000000000000000000000000000000000000001");
   Bytes32 key1;
   key1.bytes[31] = 1;
   t.access_list = {{*Address::parse("0x70997970C51812dc3A010C7d01b50e0d17dc79C8"), {key1}}};

@@ -85,7 +85,7 @@ TEST(TypedData, UnusedAndUndefinedTypes) {
 }
 
 TEST(TypedData, MalformedTypeDefinitions) {
-  expect_error(single("uint", 1), "unknown_type", "types.T.x");   // bare uint changes the type hash: refused
+  expect_error(single("uint", 1), "unknown_type", "types.T.x");  // bare uint changes the type hash: refused
   expect_error(single("uint7", 1), "unknown_type", "types.T.x");
   expect_error(single("uint264", 1), "unknown_type", "types.T.x");
   expect_error(single("bytes33", "0x"), "unknown_type", "types.T.x");
@@ -109,8 +109,9 @@ TEST(TypedData, IntegerRangesAndForms) {
     EXPECT_TRUE(eip712::hash_typed_data(single("uint" + std::to_string(bits), below)).ok()) << bits;
     expect_error(single("uint" + std::to_string(bits), max), "out_of_range", "message.x");
   }
-  EXPECT_TRUE(eip712::hash_typed_data(single("int256",
-      "-57896044618658097711785492504343953926634992332820282019728792003956564819968")).ok());
+  EXPECT_TRUE(eip712::hash_typed_data(
+                  single("int256", "-57896044618658097711785492504343953926634992332820282019728792003956564819968"))
+                  .ok());
   expect_error(single("int256", "57896044618658097711785492504343953926634992332820282019728792003956564819968"),
                "out_of_range", "message.x");
   // The same value as number, decimal string, hex string and integral float gives the same hash.
@@ -169,7 +170,9 @@ TEST(TypedData, EncodeTypeSortsDependenciesAndAllowsRecursion) {
     "Z": [{"name":"b","type":"B[]"},{"name":"a","type":"A"}],
     "A": [{"name":"x","type":"uint8"}], "B": [{"name":"a","type":"A[2]"},{"name":"z","type":"Z[]"}]})");
   EXPECT_EQ(*eip712::encode_type(types, "Z"), "Z(B[] b,A a)A(uint8 x)B(A[2] a,Z[] z)");
-  json doc = {{"types", types}, {"primaryType", "Z"}, {"domain", json::object()},
+  json doc = {{"types", types},
+              {"primaryType", "Z"},
+              {"domain", json::object()},
               {"message", json::parse(R"({"b": [], "a": {"x": 1}})")}};
   EXPECT_TRUE(eip712::hash_typed_data(doc).ok());
 }

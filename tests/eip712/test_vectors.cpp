@@ -57,7 +57,8 @@ TEST(Eip712Vectors, AllCasesReproduced) {
 }
 
 TEST(Eip712Vectors, NonCanonicalSignaturesRefused) {
-  for (const auto& v : load_vectors()["vectors"]) {
+  const json vectors = load_vectors();  // kept alive: a range-for over a temporary's member would dangle
+  for (const auto& v : vectors["vectors"]) {
     SCOPED_TRACE(v["label"].get<std::string>());
     Bytes32 digest = b32(v["digest"]);
     for (const char* which : {"high_s_signature", "v01_signature"}) {

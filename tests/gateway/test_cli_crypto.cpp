@@ -63,7 +63,8 @@ class CliCrypto : public ::testing::Test {
     return {};
   }
   static json doc_of(const json& v) {
-    return {{"types", v["types"]}, {"primaryType", v["primaryType"]}, {"domain", v["domain"]}, {"message", v["message"]}};
+    return {
+        {"types", v["types"]}, {"primaryType", v["primaryType"]}, {"domain", v["domain"]}, {"message", v["message"]}};
   }
 
   // The reference keystore (key of the attestation-onchain vector), copied at mode 0600.
@@ -103,7 +104,8 @@ TEST_F(CliCrypto, HashTypedMatchesVectorFromFileAndStdin) {
   EXPECT_EQ(out["structHash"], v["structHash"]);
   EXPECT_EQ(out["digest"], v["digest"]);
   EXPECT_EQ(json::parse(hanctl("hash-typed -", doc_of(v).dump()).out)["digest"], v["digest"]);
-  CliRun batch = hanctl("hash-typed --batch", doc_of(v).dump() + "\nnot json\n" + doc_of(vector("eip712-spec-mail")).dump() + "\n");
+  CliRun batch = hanctl("hash-typed --batch",
+                        doc_of(v).dump() + "\nnot json\n" + doc_of(vector("eip712-spec-mail")).dump() + "\n");
   ASSERT_EQ(batch.code, 0);
   std::istringstream lines(batch.out);
   std::string l1, l2, l3;
@@ -127,7 +129,7 @@ TEST_F(CliCrypto, SignTypedWithReferenceKeystoreReproducesVector) {
   json v = vector("attestation-onchain");
   spit(file("doc.json"), doc_of(v).dump());
   CliRun r = hanctl("sign-typed " + path("doc.json") + " --keystore " + path("ref.json") + " --password-file " +
-                 path("ref_pw"));
+                    path("ref_pw"));
   ASSERT_EQ(r.code, 0) << r.err;
   json out = json::parse(r.out);
   EXPECT_EQ(out["signature"], v["signature"]);
@@ -147,18 +149,19 @@ TEST_F(CliCrypto, KeygenSignVerifyRoundTrip) {
   EXPECT_NE(hanctl("keygen --out " + path("k2.json") + " --scrypt-n 1000 --password-file " + path("pw")).code, 0);
 
   spit(file("doc.json"), doc_of(vector("eip712-spec-mail")).dump());
-  CliRun sign = hanctl("sign-typed " + path("doc.json") + " --keystore " + path("k.json") + " --password-file " + path("pw"));
+  CliRun sign =
+      hanctl("sign-typed " + path("doc.json") + " --keystore " + path("k.json") + " --password-file " + path("pw"));
   ASSERT_EQ(sign.code, 0) << sign.err;
   json s = json::parse(sign.out);
   EXPECT_EQ(s["signer"], address);
 
   CliRun ok = hanctl("verify " + path("doc.json") + " --signature " + s["signature"].get<std::string>() +
-                  " --expect-signer " + address);
+                     " --expect-signer " + address);
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_EQ(json::parse(ok.out), (json{{"valid", true}, {"signer", address}}));
 
   CliRun wrong = hanctl("verify " + path("doc.json") + " --signature " + s["signature"].get<std::string>() +
-                     " --expect-signer 0x0000000000000000000000000000000000000001");
+                        " --expect-signer 0x0000000000000000000000000000000000000001");
   EXPECT_EQ(wrong.code, 1);
   EXPECT_EQ(json::parse(wrong.out)["valid"], false);
   EXPECT_NE(json::parse(wrong.out)["reason"].get<std::string>().find("signer_mismatch"), std::string::npos);
@@ -185,13 +188,14 @@ TEST_F(CliCrypto, KeystoreModeAndPasswordEnforced) {
   ASSERT_EQ(hanctl("keygen --out " + path("k.json") + " --scrypt-n 1024 --password-file " + path("pw")).code, 0);
   spit(file("doc.json"), doc_of(vector("eip712-spec-mail")).dump());
   spit(file("bad_pw"), "not-the-password");
-  CliRun bad = hanctl("sign-typed " + path("doc.json") + " --keystore " + path("k.json") + " --password-file " +
-                   path("bad_pw"));
+  CliRun bad =
+      hanctl("sign-typed " + path("doc.json") + " --keystore " + path("k.json") + " --password-file " + path("bad_pw"));
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.err.find("wrong_password"), std::string::npos) << bad.err;
   EXPECT_EQ(bad.err.find("not-the-password"), std::string::npos);
   fs::permissions(file("k.json"), fs::perms::group_read, fs::perm_options::add);
-  CliRun loose = hanctl("sign-typed " + path("doc.json") + " --keystore " + path("k.json") + " --password-file " + path("pw"));
+  CliRun loose =
+      hanctl("sign-typed " + path("doc.json") + " --keystore " + path("k.json") + " --password-file " + path("pw"));
   EXPECT_NE(loose.code, 0);
   EXPECT_NE(loose.err.find("0600"), std::string::npos) << loose.err;
 }

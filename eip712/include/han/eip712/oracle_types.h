@@ -47,7 +47,7 @@ struct PhysicsMetrics {
 struct MotionAttestation {
   Bytes32 episode_hash;
   Address contributor;
-  Bytes32 task_id;  ///< keccak256(utf8(canonical task name)); see task_id()
+  Bytes32 task_id;                ///< keccak256(utf8(canonical task name)); see task_id()
   std::uint16_t quality_bps = 0;  ///< round(Q·10000); see quality_bps()
   PhysicsMetrics physics;
   std::uint8_t band = 0;
@@ -86,8 +86,8 @@ double round_half_away(double x);
 
 // Conversions. to_typed_data builds a full eth_signTypedData_v4 document (uint64 values as numbers when
 // ≤ 2^53−1, else decimal strings); from_typed_data accepts one, checks primaryType (`invalid_typed_data`),
-// types (`invalid_type`: exactly the SPEC §3 definitions, EIP712Domain included), every value strictly (the
-// codes of typed_data.h) and the domain (`domain_mismatch`), and fails naming the field.
+// types (`invalid_type`: exactly the SPEC §3 definitions; EIP712Domain may be left out), every value
+// strictly (the codes of typed_data.h) and the domain (`domain_mismatch`), and fails naming the field.
 nlohmann::json to_typed_data(const MotionAttestation& a, const Domain& d);
 nlohmann::json to_typed_data(const EpisodeSubmission& s, const Domain& d);
 nlohmann::json to_typed_data(const DeviceBinding& b, const Domain& d);

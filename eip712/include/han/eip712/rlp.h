@@ -20,7 +20,7 @@ struct Item {
   static Item bytes_of(ByteView b) { return bytes(Bytes(b.begin(), b.end())); }
 
   bool is_list() const { return v.index() == 1; }
-  const Bytes& as_bytes() const { return std::get<0>(v); }      ///< Precondition: !is_list()
+  const Bytes& as_bytes() const { return std::get<0>(v); }             ///< Precondition: !is_list()
   const std::vector<Item>& as_list() const { return std::get<1>(v); }  ///< Precondition: is_list()
   bool operator==(const Item&) const = default;
 };
