@@ -3,7 +3,7 @@
 //
 //   bench_registry [N] [--db PATH] [--keep]
 //
-// The bulk phase opens the database with synchronous=NORMAL (the durable phase shows the fsync cost);
+// The bulk phase opens the database with synchronous=OFF (the durable phase shows the fsync cost);
 // one oracle signature is reused because signing speed is measured by the eip712 benchmarks, not here.
 #include <chrono>
 #include <cstdio>
@@ -63,6 +63,7 @@ bool append_range(Registry& reg, std::uint64_t begin, std::uint64_t end, const S
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines appear as they happen
   std::uint64_t n = 1'000'000;
   std::string path = (std::filesystem::temp_directory_path() / "han_bench_registry.db").string();
   bool keep = false;
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
   }
   const double bulk = seconds_since(t0);
   if (n > durable_n) {
-    std::printf("bulk appends (synchronous=NORMAL): %llu in %.1f s = %.0f appends/s\n",
+    std::printf("bulk appends (synchronous=OFF): %llu in %.1f s = %.0f appends/s\n",
                 static_cast<unsigned long long>(n - durable_n), bulk, (n - durable_n) / bulk);
   }
 

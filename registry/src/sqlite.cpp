@@ -87,7 +87,9 @@ Result<std::unique_ptr<Db>> Db::open(const std::string& path, const Options& opt
   sqlite3_busy_timeout(raw, options.busy_timeout_ms);
   try {
     if (!options.read_only) db->exec("PRAGMA journal_mode=WAL");
-    db->exec(options.durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
+    // Not durable is for building benchmark databases only: no fsync at all, so a crash may lose commits.
+    db->exec(options.durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=OFF");
+    db->exec("PRAGMA cache_size=-32768");  // 32 MiB: the upper tree levels stay hot
     db->exec("PRAGMA foreign_keys=ON");
   } catch (const DbFailure& f) {
     return f.error;

@@ -86,7 +86,7 @@ class Db {
  public:
   struct Options {
     bool read_only = false;
-    bool durable = true;  ///< synchronous=FULL (else NORMAL; benchmarks only)
+    bool durable = true;  ///< synchronous=FULL (else OFF; benchmark databases only)
     int busy_timeout_ms = 5000;
   };
   static Result<std::unique_ptr<Db>> open(const std::string& path, const Options& options);

@@ -39,7 +39,7 @@ struct RegistryConfig {
 
 struct OpenOptions {
   int busy_timeout_ms = 5000;  ///< bounded wait for another process's write lock, then `db_busy`
-  bool durable = true;         ///< synchronous=FULL; false (NORMAL) only for benchmarks
+  bool durable = true;         ///< synchronous=FULL; false (OFF: a crash may lose commits) only for benchmarks
   unsigned max_idle_readers = 8;
 };
 
