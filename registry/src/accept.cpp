@@ -20,6 +20,8 @@ Status check_request(const AcceptRequest& r) {
   if (a.band < 1 || a.band > 5) return make_error("invalid_band", "accepted episodes have band 1..5", "band");
   if (a.episode_hash.is_zero()) return make_error("invalid_episode_hash", "episode hash is zero", "episodeHash");
   if (a.contributor.is_zero()) return make_error("invalid_contributor", "contributor is zero", "contributor");
+  // Stored as a signed 64-bit SQLite integer.
+  if (a.timestamp > std::uint64_t{1} << 62) return make_error("invalid_timestamp", "timestamp out of range", "timestamp");
   return ok_status();
 }
 

@@ -50,6 +50,10 @@ uint256 power(const VeLock& lock, std::uint64_t t) {
 }
 
 Result<VeLock> apply(const VeLock& current, const VeEvent& event) {
+  // SQLite integers are signed 64-bit, and at + MAXTIME must not wrap.
+  constexpr std::uint64_t kLatest = std::uint64_t{1} << 62;
+  if (event.at > kLatest) return make_error("invalid_time", "event time out of range", "at");
+  if (event.unlock_time > kLatest) return make_error("invalid_time", "unlock time out of range", "unlock_time");
   switch (event.op) {
     case VeEvent::Op::create: return create(current, event);
     case VeEvent::Op::increase_amount: return increase_amount(current, event);

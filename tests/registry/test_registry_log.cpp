@@ -135,6 +135,8 @@ TEST_F(LogTest, RejectionLeavesOnlyItsRecord) {
   auto bad = make_request(9, oracle, cfg.domain, contributor, kTge + 1000);
   bad.attestation.band = 0;
   EXPECT_EQ(reg->accept_episode(bad).error().code, "invalid_band");
+  auto late = make_request(10, oracle, cfg.domain, contributor, ~std::uint64_t{0});
+  EXPECT_EQ(reg->accept_episode(late).error().code, "invalid_timestamp");
 }
 
 TEST_F(LogTest, DomainIsPinned) {

@@ -64,6 +64,7 @@ TEST_F(VeHanTest, RulesRefuseWhatCurveRefuses) {
             "unlock_in_past");  // rounds down to before now
   EXPECT_EQ(reg->apply_ve_event(ev("f", VeEvent::Op::create, kMillion, kAt + kMaxTime + kWeek, kAt)).error().code,
             "unlock_too_far");
+  EXPECT_EQ(reg->apply_ve_event(ev("t", VeEvent::Op::create, kMillion, ~std::uint64_t{0}, kAt)).error().code, "invalid_time");
   EXPECT_EQ(reg->apply_ve_event(ev("n", VeEvent::Op::increase_amount, kMillion, 0, kAt)).error().code, "no_lock");
   ASSERT_TRUE(reg->apply_ve_event(ev("c", VeEvent::Op::create, kMillion, kAt + 14 * kDay, kAt)).ok());
   EXPECT_EQ(reg->apply_ve_event(ev("c2", VeEvent::Op::create, kMillion, kAt + 28 * kDay, kAt)).error().code, "lock_exists");
