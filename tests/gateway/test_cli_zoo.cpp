@@ -82,4 +82,30 @@ TEST_F(CliZoo, JsonFormatAndErrors) {
   EXPECT_EQ(hanctl("zoo --help"), 0);
 }
 
+TEST_F(CliZoo, FakeAppliesATransformToAnyMotionFile) {
+  const fs::path out = dir_ / "zoo";
+  ASSERT_EQ(hanctl("zoo --out '" + out.string() + "'"), 0) << slurp(dir_ / "stderr");
+  han::validator::MotionLimits limits;
+  const fs::path lifted = dir_ / "lifted.csv";
+  ASSERT_EQ(hanctl("fake floating '" + (out / "stand.csv").string() + "' --out '" + lifted.string() + "'"), 0)
+      << slurp(dir_ / "stderr");
+  auto src = han::validator::parse_motion_csv(slurp(out / "stand.csv"), 30.0, limits);
+  auto fake = han::validator::parse_motion_csv(slurp(lifted), 30.0, limits);
+  ASSERT_TRUE(src.ok() && fake.ok());
+  ASSERT_EQ(src->frames.size(), fake->frames.size());
+  EXPECT_NEAR(fake->frames[105].root_pos[2] - src->frames[105].root_pos[2], 0.3, 1e-9);
+  EXPECT_EQ(fake->frames[105].joints, src->frames[105].joints);
+  const fs::path warped = dir_ / "warped.json";
+  ASSERT_EQ(hanctl("fake timewarp5 '" + (out / "walk_0.5.csv").string() + "' --out '" + warped.string() + "'"), 0);
+  auto w = han::validator::parse_motion_json(slurp(warped), limits);
+  ASSERT_TRUE(w.ok()) << w.error().code;
+  EXPECT_EQ(w->frames.size(), 61U);
+  const fs::path nan = dir_ / "nan.csv";
+  ASSERT_EQ(hanctl("fake nan '" + (out / "walk_0.5.csv").string() + "' --out '" + nan.string() + "'"), 0);
+  EXPECT_FALSE(han::validator::parse_motion_csv(slurp(nan), 30.0, limits).ok());
+  EXPECT_NE(hanctl("fake levitate '" + (out / "stand.csv").string() + "' --out '" + nan.string() + "'"), 0);
+  EXPECT_NE(hanctl("fake floating '" + (dir_ / "missing.csv").string() + "' --out '" + nan.string() + "'"), 0);
+  EXPECT_EQ(hanctl("fake --help"), 0);
+}
+
 }  // namespace
