@@ -18,6 +18,52 @@ std::array<std::uint8_t, 4> contacts_at(const Stage1Series& s, double t) {
   return s.contacts[static_cast<std::size_t>(std::clamp<long>(i, 0, static_cast<long>(s.contacts.size()) - 1))];
 }
 
+// Real references hover 5–20 mm above the floor or dip into it while a foot is planted. Tracking that
+// height literally makes the assist hold the robot up to a flawed reference, so the reference is
+// shifted vertically to put its lowest planted sole on the floor: per sample where stage 1 sees a
+// contact, interpolated through flight phases, clamped to ±max_shift_m (a deeper dip is stage 1's
+// floor-penetration violation, not something to repair), then averaged over ±window samples.
+void ground_reference(const mjModel* m, const ContactLayout& cl, int root_z_adr, double max_shift_m, int window,
+                      TrackingReference& ref, mjData* d) {
+  const int n = ref.samples();
+  std::vector<double> shift(static_cast<std::size_t>(n), 0.0);
+  std::vector<int> known;
+  for (int k = 0; k < n; ++k) {
+    const auto& flags = ref.contacts[static_cast<std::size_t>(k)];
+    double low = 1e300;
+    mju_copy(d->qpos, ref.qpos_at(k), m->nq);
+    mj_kinematics(m, d);
+    for (int g = 0; g < kContactGroups; ++g) {
+      if (flags[static_cast<std::size_t>(g)] == 0) continue;
+      for (int p : cl.group_points[static_cast<std::size_t>(g)]) {
+        low = std::min(low, contact_world_sole(d, cl.points[static_cast<std::size_t>(p)])[2]);
+      }
+    }
+    if (low < 1e299) {
+      shift[static_cast<std::size_t>(k)] = std::clamp(-low, -max_shift_m, max_shift_m);
+      known.push_back(k);
+    }
+  }
+  if (known.empty()) return;
+  for (int k = 0; k < n; ++k) {
+    auto hi = std::lower_bound(known.begin(), known.end(), k);
+    if (hi != known.end() && *hi == k) continue;
+    if (hi == known.begin()) { shift[static_cast<std::size_t>(k)] = shift[static_cast<std::size_t>(*hi)]; continue; }
+    const int a = *(hi - 1);
+    if (hi == known.end()) { shift[static_cast<std::size_t>(k)] = shift[static_cast<std::size_t>(a)]; continue; }
+    const int b = *hi;
+    const double w = static_cast<double>(k - a) / (b - a);
+    shift[static_cast<std::size_t>(k)] = (1 - w) * shift[static_cast<std::size_t>(a)] + w * shift[static_cast<std::size_t>(b)];
+  }
+  std::vector<double> prefix(static_cast<std::size_t>(n) + 1, 0.0);
+  for (int k = 0; k < n; ++k) prefix[static_cast<std::size_t>(k) + 1] = prefix[static_cast<std::size_t>(k)] + shift[static_cast<std::size_t>(k)];
+  for (int k = 0; k < n; ++k) {
+    const int lo = std::max(0, k - window), hi = std::min(n - 1, k + window);
+    const double mean = (prefix[static_cast<std::size_t>(hi) + 1] - prefix[static_cast<std::size_t>(lo)]) / (hi - lo + 1);
+    ref.qpos[static_cast<std::size_t>(k) * m->nq + root_z_adr] += mean;
+  }
+}
+
 void fill_feedforward(const Robot& robot, const mjModel* m, const QposLayout& layout, const ContactLayout& cl,
                       const Stage1Config& s1, TrackingReference& ref, mjData* d) {
   ContactDynamics dyn(m, layout, s1.dynamics);
@@ -69,6 +115,8 @@ Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjM
   ref.qacc = std::move(traj->qacc);
   for (int k = 0; k < ref.samples(); ++k) ref.contacts.push_back(contacts_at(stage1.series, k * ref.dt));
   DataPtr d = make_data(m);
+  ground_reference(m, *cl, layout->root_qpos_adr + 2, s1config.floor_penetration_tolerance_m, static_cast<int>(std::lround(0.05 / ref.dt)), ref,
+                   d.get());
   fill_feedforward(robot, m, *layout, *cl, s1config, ref, d.get());
   fill_com(m, ref, d.get());
   return ref;

@@ -99,6 +99,8 @@ Result<TrackerConfig> tracker_config_from_json(const nlohmann::json& j, const st
   f.number("com_kd", c.com_kd, 0, 1e4);
   f.number("rot_kp", c.rot_kp, 0, 1e5);
   f.number("rot_kd", c.rot_kd, 0, 1e4);
+  f.number("assist_deadband_m", c.assist_deadband_m, 0, 1);
+  f.number("assist_deadband_rad", c.assist_deadband_rad, 0, 1);
   if (auto e = f.finish()) return *e;
   return c;
 }
@@ -109,7 +111,8 @@ nlohmann::json to_json(const TrackerConfig& c) {
           {"outer_rate_hz", c.outer_rate_hz}, {"assist_budget", c.assist_budget},
           {"assist_torque_arm_m", c.assist_torque_arm_m}, {"com_kp", c.com_kp},
           {"com_kd", c.com_kd},               {"rot_kp", c.rot_kp},
-          {"rot_kd", c.rot_kd}};
+          {"rot_kd", c.rot_kd},               {"assist_deadband_m", c.assist_deadband_m},
+          {"assist_deadband_rad", c.assist_deadband_rad}};
 }
 
 std::unique_ptr<TrackingController> make_residual_force_tracker(const Robot& robot, const TrackerConfig& c) {

@@ -20,6 +20,12 @@ void root_omega_world(const double* qpos_root, const double* qvel_root, double o
   mju_mulMatVec(out, rot, qvel_root + 3, 3, 3);
 }
 
+// Fraction of an error vector beyond a dead band: 0 inside, → 1 far outside.
+double beyond_band(const double e[3], double band) {
+  const double n = mju_norm3(e);
+  return n <= band ? 0.0 : 1.0 - band / n;
+}
+
 }  // namespace
 
 void whole_body_com(const mjModel* m, const mjData* d, double com[3], double com_vel[3]) {
@@ -77,8 +83,9 @@ void RootAssist::update(const mjModel* m, const mjData* d, int i, AssistWrench& 
   whole_body_com(m, d, com, com_vel);
   mju_sub3(f, ref_->com_at(i), com);
   mju_sub3(dv, ref_->com_vel_at(i), com_vel);
-  mju_scl3(f, f, c_.com_kp * mass_);
-  mju_addToScl3(f, dv, c_.com_kd * mass_);
+  const double pos_gain = beyond_band(f, c_.assist_deadband_m);
+  mju_scl3(f, f, c_.com_kp * mass_ * pos_gain);
+  mju_addToScl3(f, dv, c_.com_kd * mass_ * pos_gain);
   clip_norm(f, cap);
 
   const double* qr = ref_->qpos_at(i) + root_qadr_;
@@ -90,8 +97,9 @@ void RootAssist::update(const mjModel* m, const mjData* d, int i, AssistWrench& 
   root_omega_world(qr, ref_->qvel_at(i) + root_dadr_, wr);
   root_omega_world(qs, d->qvel + root_dadr_, ws);
   mju_sub3(acc, wr, ws);
-  mju_scl3(acc, acc, c_.rot_kd);
-  mju_addToScl3(acc, rotvec, c_.rot_kp);
+  const double rot_gain = beyond_band(rotvec, c_.assist_deadband_rad);
+  mju_scl3(acc, acc, c_.rot_kd * rot_gain);
+  mju_addToScl3(acc, rotvec, c_.rot_kp * rot_gain);
   mju_mulMatVec(tq, inertia_.data(), acc, 3, 3);
   clip_norm(tq, cap * c_.assist_torque_arm_m);
   for (int k = 0; k < 3; ++k) {

@@ -15,7 +15,7 @@ struct BandConfig {
   double reject_min_tracked_s = 1.0;     ///< d below this: reject (spam)
   double reject_max_skate_cm_s = 20.0;   ///< φ above this: reject (skate spam)
   double reject_max_residual_mean_g = 0.25;  ///< stage-1 residual mean above this: reject
-  double reject_max_residual_peak_g = 1.0;   ///< stage-1 residual peak above this: reject
+  double reject_max_residual_peak_g = 1.5;   ///< stage-1 residual peak above this: reject
   double reduced_max_tracked_s = 2.0;    ///< failed with d below this: reduced, otherwise low
   double b_max_mpjpe_mm = 80, b_max_skate_cm_s = 8;
   double a_max_mpjpe_mm = 50, a_max_skate_cm_s = 5;

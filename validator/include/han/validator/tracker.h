@@ -27,6 +27,11 @@ struct TrackerConfig {
   double com_kd = 20;              ///< 1/s
   double rot_kp = 100;             ///< assist torque = I·(kp·Δθ + kd·Δω), 1/s², whole-body inertia I
   double rot_kd = 20;              ///< 1/s
+  /// No assist while the CoM is within this distance of the reference's and the root within
+  /// assist_deadband_rad of its orientation (beyond: the error minus the band drives the PD). Real
+  /// references float and tilt their stance feet by this much; the assist must not hold the robot to them.
+  double assist_deadband_m = 0.01;
+  double assist_deadband_rad = 0.02;
 };
 
 /// Reads a TrackerConfig from JSON; every field optional, unknown fields are an error.
