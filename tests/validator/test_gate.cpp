@@ -96,6 +96,18 @@ TEST(ValidatorId, ChangesWithEveryPart) {
   c = default_config();
   c.bands.a_max_mpjpe_mm += 1;
   EXPECT_NE(base.id, Gate::create(g1(), c).value().validator_id().id);
+  // Every stage-1 threshold is a gate parameter: it reaches the validatorId and round-trips through config.
+  for (double Stage1Config::*field :
+       {&Stage1Config::joint_limit_tolerance_rad, &Stage1Config::contact_flag_max_height_m,
+        &Stage1Config::static_contact_margin_s, &Stage1Config::body_support_height_m,
+        &Stage1Config::acc_smoothing_s, &Stage1Config::residual_window_s}) {
+    c = default_config();
+    c.stage1.*field += 0.01;
+    EXPECT_NE(base.id, Gate::create(g1(), c).value().validator_id().id);
+    auto back = stage1_config_from_json(to_json(c.stage1));
+    ASSERT_TRUE(back.ok()) << back.error().field;
+    EXPECT_EQ((*back).*field, c.stage1.*field);
+  }
   Bytes other = g1().model_bytes;
   other.push_back(' ');
   EXPECT_NE(make_validator_id("unitree_g1", other, to_json(default_config())).id,

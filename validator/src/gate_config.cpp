@@ -24,7 +24,16 @@ std::optional<Error> read_stage1(const nlohmann::json& j, Stage1Config& c) {
   f.number("contact_height_off_m", c.contact_height_off_m, 0, 1);
   f.number("contact_speed_on_m_s", c.contact_speed_on_m_s, 0, 100);
   f.number("contact_speed_off_m_s", c.contact_speed_off_m_s, 0, 100);
+  f.number("contact_flag_max_height_m", c.contact_flag_max_height_m, 0, 1);
+  f.number("static_contact_margin_s", c.static_contact_margin_s, 0, 10);
+  f.number("body_support_height_m", c.body_support_height_m, 0, 1);
+  f.number("acc_smoothing_s", c.acc_smoothing_s, 0, 10);
+  f.number("residual_window_s", c.residual_window_s, 0.01, 100);
   f.number("friction", c.dynamics.friction, 0, 10);
+  f.integer("pyramid_edges", c.dynamics.pyramid_edges, 3, 64);
+  f.number("torque_length_m", c.dynamics.torque_length_m, 1e-3, 100);
+  f.number("regularization", c.dynamics.regularization, 0, 1);
+  f.number("id_rate_hz", c.id_rate_hz, 0, 2000);
   return f.finish();
 }
 
@@ -49,6 +58,11 @@ nlohmann::json to_json(const Stage1Config& c) {
           {"contact_height_off_m", c.contact_height_off_m},
           {"contact_speed_on_m_s", c.contact_speed_on_m_s},
           {"contact_speed_off_m_s", c.contact_speed_off_m_s},
+          {"contact_flag_max_height_m", c.contact_flag_max_height_m},
+          {"static_contact_margin_s", c.static_contact_margin_s},
+          {"body_support_height_m", c.body_support_height_m},
+          {"acc_smoothing_s", c.acc_smoothing_s},
+          {"residual_window_s", c.residual_window_s},
           {"friction", c.dynamics.friction},
           {"pyramid_edges", c.dynamics.pyramid_edges},
           {"torque_length_m", c.dynamics.torque_length_m},

@@ -28,6 +28,14 @@ class JsonFields {
     out = x;
   }
 
+  void integer(const char* key, int& out, int lo, int hi) {
+    double x = out;
+    number(key, x, lo, hi);
+    if (err_) return;
+    if (x != static_cast<double>(static_cast<int>(x))) return fail(path_ + "." + key, "must be an integer");
+    out = static_cast<int>(x);
+  }
+
   void text(const char* key, std::string& out) {
     seen_.insert(key);
     if (err_ || !j_.is_object() || !j_.contains(key)) return;
