@@ -158,10 +158,6 @@ void add_verify(CLI::App& app) {
 
 }  // namespace
 
-std::string describe(const han::Error& e) {
-  return e.code + (e.field.empty() ? "" : " at " + e.field) + (e.detail.empty() ? "" : ": " + e.detail);
-}
-
 json error_json(const han::Error& e) { return {{"code", e.code}, {"field", e.field}, {"detail", e.detail}}; }
 
 json Verification::to_json() const {

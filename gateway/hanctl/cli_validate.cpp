@@ -28,10 +28,6 @@ struct ValidateOptions {
   std::string report;
 };
 
-std::string describe(const han::Error& e) {
-  return e.code + (e.field.empty() ? "" : " at " + e.field) + ": " + e.detail;
-}
-
 hv::Motion read_input(const ValidateOptions& o, const hv::Robot& robot) {
   std::optional<hv::MotionFormat> format;
   if (!o.format.empty()) format = *hv::parse_motion_format(o.format);

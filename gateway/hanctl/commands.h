@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "han/eip712/result.h"
+
 namespace hanctl {
 
 /// keygen, hash-typed, sign-typed, verify, demo (cli_crypto.cpp).
@@ -17,6 +19,11 @@ void register_motion_commands(CLI::App& app);
 void register_validate_commands(CLI::App& app);
 /// zoo: writes the labelled motion zoo (cli_zoo.cpp).
 void register_zoo_commands(CLI::App& app);
+
+/// One line for a library error: "code at field: detail".
+inline std::string describe(const han::Error& e) {
+  return e.code + (e.field.empty() ? "" : " at " + e.field) + (e.detail.empty() ? "" : ": " + e.detail);
+}
 
 /// Thrown by a subcommand to exit with `code` after printing `message` to stderr.
 struct ExitError {

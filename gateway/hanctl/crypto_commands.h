@@ -11,11 +11,10 @@
 #include "han/eip712/bytes.h"
 #include "han/eip712/result.h"
 #include "han/eip712/secp256k1.h"
+#include "commands.h"  // describe()
 
 namespace hanctl {
 
-/// "code at field: detail", for stderr and `reason` fields.
-std::string describe(const han::Error& e);
 /// {"code","field","detail"} for batch output lines.
 nlohmann::json error_json(const han::Error& e);
 

@@ -222,6 +222,16 @@ TEST_F(CliCrypto, DemoCreatesDevKeystoreOnceAndVerifies) {
   EXPECT_EQ(out["verified"], true);
   EXPECT_NE(out["note"].get<std::string>().find("SAMPLE"), std::string::npos);
   EXPECT_EQ(out["typedData"]["primaryType"], "MotionAttestation");
+  // The attestation carries what the embedded gate measured on the bundled motion, not made-up numbers.
+  const json& message = out["typedData"]["message"];
+  CliRun hash = hanctl("hash-motion " + std::string(HAN_SOURCE_DIR) + "/robots/unitree_g1/samples/walk_0.5.csv");
+  ASSERT_EQ(hash.code, 0) << hash.err;
+  EXPECT_EQ(message["episodeHash"].get<std::string>() + "\n", hash.out);
+  EXPECT_EQ(out["gate"]["survived"], true);
+  EXPECT_EQ(message["physics"]["survived"], true);
+  EXPECT_EQ(message["band"], out["gate"]["band"]);
+  EXPECT_GE(message["band"].get<int>(), 3);
+  EXPECT_EQ(message["physics"]["trackedMs"], 10000);
   EXPECT_EQ(mode_of(data / "oracle.keystore.json"), 0600u);
   EXPECT_EQ(mode_of(data / "oracle.password"), 0600u);
   std::string password = slurp(data / "oracle.password");
