@@ -6,6 +6,7 @@ function(han_add_gtest name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/common)
   target_compile_definitions(${name} PRIVATE HAN_REFERENCE_DIR="${HAN_REFERENCE_DIR}"
                                              HAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(NOT T_TIMEOUT)

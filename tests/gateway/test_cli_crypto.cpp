@@ -9,25 +9,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_run.h"
+
 using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using han::test::CliRun;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+using han::test::slurp;
+using han::test::spit;
 
 class CliCrypto : public ::testing::Test {
  protected:
@@ -42,11 +34,7 @@ class CliCrypto : public ::testing::Test {
 
   // Runs `hanctl ARGS` through the shell, capturing stdout and stderr.
   CliRun hanctl(const std::string& args, const std::string& stdin_text = "") {
-    spit(dir_ / "stdin", stdin_text);
-    std::string cmd = std::string("'") + HANCTL + "' " + args + " <'" + (dir_ / "stdin").string() + "' >'" +
-                      (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "'";
-    int status = std::system(cmd.c_str());
-    CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "stdout"), slurp(dir_ / "stderr")};
+    CliRun r = han::test::run_cli(HANCTL, args, dir_, stdin_text);
     EXPECT_EQ(r.out.find("test-password-do-not-print"), std::string::npos);
     EXPECT_EQ(r.err.find("test-password-do-not-print"), std::string::npos);
     return r;

@@ -10,18 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_run.h"
 #include "han/validator/motion_io.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using han::test::slurp;
 
 class CliZoo : public ::testing::Test {
  protected:
@@ -34,10 +30,7 @@ class CliZoo : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   int hanctl(const std::string& args) {
-    const std::string cmd = std::string("'") + HANCTL + "' " + args + " >'" + (dir_ / "stdout").string() + "' 2>'" +
-                            (dir_ / "stderr").string() + "'";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return han::test::run_cli(HANCTL, args, dir_).code;
   }
 
   fs::path dir_;

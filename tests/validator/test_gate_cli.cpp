@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_run.h"
 #include "han/validator/motion_io.h"
 #include "test_gate_util.h"
 
@@ -18,17 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using han::test::CliRun;
+using han::test::slurp;
 
 class ValidateCli : public ::testing::Test {
  protected:
@@ -38,12 +30,7 @@ class ValidateCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliRun run(const std::string& args) {
-    const fs::path out = dir_ / "out.txt", err = dir_ / "err.txt";
-    const std::string cmd = std::string(HANCTL) + " validate " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
+  CliRun run(const std::string& args) { return han::test::run_cli(HANCTL, "validate " + args, dir_); }
 
   fs::path dir_;
 };

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_run.h"
 #include "han/validator/motion_io.h"
 #include "test_motion_util.h"
 
@@ -16,10 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using han::test::CliRun;
+using han::test::slurp;
 
 class HashMotionCli : public ::testing::Test {
  protected:
@@ -29,22 +28,11 @@ class HashMotionCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
   }
-  CliRun run(const std::string& args) {
-    const std::string cmd = std::string(HANCTL) + " hash-motion " + args + " >" + (dir_ / "out").string() + " 2>" +
-                            (dir_ / "err").string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "out"), slurp(dir_ / "err")};
-  }
+  CliRun run(const std::string& args) { return han::test::run_cli(HANCTL, "hash-motion " + args, dir_); }
   fs::path dir_;
 };
 
