@@ -21,16 +21,12 @@ using han::test::CliRun;
 using han::test::slurp;
 using han::test::spit;
 
-class CliCrypto : public ::testing::Test {
+class CliCrypto : public han::test::ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("hanctl_crypto_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchDirTest::SetUp();
     spit(dir_ / "pw", "test-password-do-not-print\n");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Runs `hanctl ARGS` through the shell, capturing stdout and stderr.
   CliRun hanctl(const std::string& args, const std::string& stdin_text = "") {
@@ -63,7 +59,6 @@ class CliCrypto : public ::testing::Test {
     fs::permissions(file("ref.json"), fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
   }
 
-  fs::path dir_;
 };
 
 unsigned mode_of(const fs::path& p) {

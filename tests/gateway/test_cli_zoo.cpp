@@ -19,21 +19,9 @@ namespace {
 
 using han::test::slurp;
 
-class CliZoo : public ::testing::Test {
+class CliZoo : public han::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("hanctl_zoo_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  int hanctl(const std::string& args) {
-    return han::test::run_cli(HANCTL, args, dir_).code;
-  }
-
-  fs::path dir_;
+  int hanctl(const std::string& args) { return han::test::run_cli(HANCTL, args, dir_).code; }
 };
 
 TEST_F(CliZoo, WritesEveryMotionWithItsLabel) {

@@ -22,17 +22,9 @@ namespace fs = std::filesystem;
 using han::test::CliRun;
 using han::test::slurp;
 
-class ValidateCli : public ::testing::Test {
+class ValidateCli : public han::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("han_validate_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   CliRun run(const std::string& args) { return han::test::run_cli(HANCTL, "validate " + args, dir_); }
-
-  fs::path dir_;
 };
 
 TEST_F(ValidateCli, JsonHasEveryFieldAndMatchesTheLibrary) {

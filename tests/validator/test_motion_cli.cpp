@@ -20,20 +20,13 @@ namespace fs = std::filesystem;
 using han::test::CliRun;
 using han::test::slurp;
 
-class HashMotionCli : public ::testing::Test {
+class HashMotionCli : public han::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("han_hash_motion_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
   }
   CliRun run(const std::string& args) { return han::test::run_cli(HANCTL, "hash-motion " + args, dir_); }
-  fs::path dir_;
 };
 
 TEST_F(HashMotionCli, PrintsTheEpisodeHashForJsonAndCsv) {
