@@ -1,6 +1,13 @@
 #!/usr/bin/env bash
 # Configures and builds into build/ with two jobs (CI machines have two cores). Extra args go to cmake.
+# BUILD_DIR overrides the folder (e.g. build-asan); ccache is used when installed (several worktrees share it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHAN_WERROR=ON "$@" >/dev/null
-cmake --build build -j2
+BUILD_DIR=${BUILD_DIR:-build}
+launcher=()
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(cd .. && pwd)}
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHAN_WERROR=ON "${launcher[@]}" "$@" >/dev/null
+cmake --build "$BUILD_DIR" -j2
