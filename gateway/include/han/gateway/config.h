@@ -1,0 +1,61 @@
+// The gateway's configuration: one TOML file (config/gateway.toml), environment overrides
+// (HAN_<SECTION>_<KEY>, e.g. HAN_SERVER_LISTEN), every key checked; an unknown or invalid key refuses
+// to start naming it (`config_invalid`, field = "section.key").
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "han/eip712/result.h"
+#include "han/registry/config.h"
+
+namespace han::gateway {
+
+/// [server]: transport, auth limits, queue, checkpoints.
+struct ServerConfig {
+  std::string listen = "127.0.0.1:8740";      ///< HOST:PORT
+  unsigned io_threads = 2;
+  unsigned validator_workers = 0;             ///< 0 = one per core
+  std::size_t max_body_bytes = 8u << 20;      ///< 413 above
+  std::size_t max_header_bytes = 16u << 10;
+  unsigned read_timeout_ms = 15000;           ///< a slow client is dropped
+  unsigned queue_capacity = 32;               ///< validation jobs waiting, all keys together (503 above)
+  unsigned queue_per_key = 4;                 ///< jobs waiting or running per API key (429 above)
+  double rate_per_s = 50;                     ///< token bucket per API key
+  unsigned rate_burst = 100;
+  std::uint64_t checkpoint_interval_s = 10;   ///< when the log grew; at least daily regardless
+};
+
+/// [episodes]: SPEC §2 step 1 and step 3 bounds.
+struct EpisodeLimits {
+  double max_duration_s = 300;
+  std::size_t max_embedding_dim = 4096;
+  std::uint64_t max_capture_age_s = 7 * 86400;
+  std::uint64_t max_future_skew_s = 300;
+};
+
+/// [quality]: Eq. 3, 4–5, 6 and the Eq. 1 factors besides m(band).
+struct QualityConfig {
+  std::map<std::string, double> score_weights{{"V1", 1.0}};  ///< w_k of Eq. 3, sum 1
+  double lambda0 = 0.7, lambda1 = 0.2, lambda2 = 0.1;         ///< Eq. 6, sum 1
+  double novelty_alpha = 1.0;                                  ///< α of Eq. 5
+  std::map<std::string, double> task_weights;                  ///< w(task); others get default
+  double default_task_weight = 1.0;
+  double diversity_gain = 0.0;                                 ///< α(Δ) = 1 + gain·Δ
+};
+
+struct GatewayConfig {
+  bool development = true;               ///< allows the zero verifyingContract; a dev key made at first run
+  registry::RegistryConfig registry;     ///< [domain], [ledger]
+  ServerConfig server;
+  EpisodeLimits episodes;
+  QualityConfig quality;
+  std::string robot = "unitree_g1";      ///< [gate] robot name (robots/<name>/)
+  std::string gate_config_path;          ///< [gate] path of gate.json (default HAN_CONFIG_DIR/gate.json)
+};
+
+/// Reads `path` (the default file when empty), then the environment overrides.
+Result<GatewayConfig> load_gateway_config(const std::string& path = {});
+
+}  // namespace han::gateway

@@ -1,0 +1,74 @@
+// SPEC §2 in one place: one episode from request JSON to answer. The HTTP server, hanctl and the tests
+// all call this; nothing else orchestrates the libraries.
+//
+// Thread-safe: submit/validate may run on many worker threads at once (the gate runs on the calling
+// thread, outside any transaction). Signatures leave only after the signing record reserved the digest.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "han/gateway/answer.h"
+#include "han/gateway/config.h"
+#include "han/registry/registry.h"
+#include "han/validator/gate.h"
+
+namespace han::gateway {
+
+class OracleSigner;  // signer.h: the oracle key(s); counts its signatures (tests read the count)
+
+/// Unix seconds; injectable for tests.
+using Clock = std::function<std::uint64_t()>;
+
+struct PipelineDeps {
+  GatewayConfig config;
+  std::shared_ptr<registry::Registry> registry;
+  std::shared_ptr<const validator::Gate> gate;
+  std::shared_ptr<OracleSigner> signer;
+  Clock clock;  ///< empty = system clock
+};
+
+class Pipeline {
+ public:
+  static Result<std::unique_ptr<Pipeline>> create(PipelineDeps deps);
+  ~Pipeline();
+
+  /// POST /v1/episodes: 201 {typedData, signatures, digest, logIndex, inclusionProof, band, metrics};
+  /// 200 with the same body for a known episode; 422 {error:"rejected", reasons}; 4xx {error, detail, field}.
+  Answer submit_episode(const nlohmann::json& request) const;
+  /// POST /v1/validate: the gate's numbers and band, no attestation, nothing recorded.
+  Answer validate_episode(const nlohmann::json& request) const;
+  /// GET /v1/attestations/{episodeHash}: the submit body, proof against the newest checkpoint; 404 unknown.
+  Answer attestation(std::string_view episode_hash_hex) const;
+  /// GET /v1/log/checkpoint: {typedData, signatures, digest, treeSize, rootHash}; 404 before the first.
+  Answer latest_checkpoint() const;
+  /// POST /v1/log/checkpoint and the timer: reserve, then sign, a checkpoint of the current tree.
+  Answer make_checkpoint() const;
+
+  const registry::Registry& registry() const;
+  const validator::Gate& gate() const;
+  const GatewayConfig& config() const;
+
+ private:
+  struct Impl;
+  explicit Pipeline(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Everything `hanctl serve` and `hanctl demo` need from a data dir: on first run in an empty DIR it
+/// creates the SQLite file, a development keystore (0600) and its password file, and says so in `notes`.
+struct GatewayHandle {
+  std::shared_ptr<registry::Registry> registry;
+  std::shared_ptr<const validator::Gate> gate;
+  std::shared_ptr<OracleSigner> signer;
+  std::unique_ptr<Pipeline> pipeline;
+  std::string oracle_address;  ///< EIP-55
+  std::vector<std::string> notes;
+};
+Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config);
+
+}  // namespace han::gateway
