@@ -46,7 +46,7 @@ void print_human(const hv::GateResult& r) {
               "(budget %.2f)\n",
               r.mpjpe_mm, r.world_mpjpe_mm, r.foot_skate_cm_s, r.residual_g_mean, r.residual_g_peak, r.assist_g_mean,
               r.assist_g_peak, r.assist_budget);
-  for (const auto& why : r.reasons) std::printf("  reason: %s\n", why.c_str());
+  for (const auto& why : r.reasons) std::printf("  reason: %s\n", why.text().c_str());
   std::printf("episode %s\nvalidator %s\nsim %.2f s in %.2f s wall\n", r.episode_hash.c_str(),
               r.validator_id.c_str(), r.sim_seconds, r.wall_seconds);
 }

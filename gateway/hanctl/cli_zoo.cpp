@@ -76,30 +76,6 @@ struct FakeOptions {
   std::string robots_dir = HAN_ROBOTS_DIR;
 };
 
-const std::vector<std::string>& fake_kinds() {
-  static const std::vector<std::string> kinds = {"floating",           "sliding",    "teleport",
-                                                 "timewarp3",          "timewarp5",  "ground_penetration",
-                                                 "knee_hyperextension", "upside_down", "nan"};
-  return kinds;
-}
-
-han::validator::Motion apply_fake(const std::string& kind, const han::validator::Motion& m, const FakeOptions& o) {
-  namespace hv = han::validator;
-  if (kind == "floating") return hv::make_floating(m);
-  if (kind == "sliding") return hv::make_sliding(m);
-  if (kind == "teleport") return hv::make_teleport(m);
-  if (kind == "timewarp3") return hv::make_time_warp(m, 3.0);
-  if (kind == "timewarp5") return hv::make_time_warp(m, 5.0);
-  if (kind == "ground_penetration") return hv::make_ground_penetration(m);
-  if (kind == "upside_down") return hv::make_upside_down(m);
-  if (kind == "nan") return hv::make_nan_frame(m, static_cast<int>(m.frames.size() / 2));
-  auto robot = hv::load_robot(o.robots_dir, o.robot);
-  if (!robot) throw ExitError{1, robot.error().code + " at " + robot.error().field + ": " + robot.error().detail};
-  auto knees = hv::make_joint_limit_violation(*robot, m, {"left_knee_joint", "right_knee_joint"});
-  if (!knees) throw ExitError{1, knees.error().code + ": " + knees.error().detail};
-  return *knees;
-}
-
 void run_fake(const FakeOptions& o) {
   namespace hv = han::validator;
   std::optional<hv::MotionFormat> format;
@@ -112,17 +88,20 @@ void run_fake(const FakeOptions& o) {
   limits.expected_joints = o.joints;  // a CSV row's contact columns are only told apart by the joint count
   auto m = hv::read_motion_file(o.file, format, o.fps > 0 ? std::optional<double>(o.fps) : std::nullopt, limits);
   if (!m) throw ExitError{1, "cannot read motion " + o.file + ": " + m.error().code + " at " + m.error().field};
+  auto robot = hv::load_robot(o.robots_dir, o.robot);
+  if (!robot) throw ExitError{1, robot.error().code + " at " + robot.error().field + ": " + robot.error().detail};
+  auto fake = hv::make_fake(*robot, o.kind, *m);
+  if (!fake) throw ExitError{1, fake.error().code + ": " + fake.error().detail};
   const hv::MotionFormat out_format =
       format ? *format : (std::filesystem::path(o.out).extension() == ".csv" ? hv::MotionFormat::csv : hv::MotionFormat::json);
-  write_text(o.out, out_format == hv::MotionFormat::csv ? hv::write_motion_csv(apply_fake(o.kind, *m, o))
-                                                        : hv::write_motion_json(apply_fake(o.kind, *m, o)));
+  write_text(o.out, out_format == hv::MotionFormat::csv ? hv::write_motion_csv(*fake) : hv::write_motion_json(*fake));
   std::cout << "wrote " << o.kind << " fake of " << o.file << " to " << o.out << "\n";
 }
 
 void register_fake_command(CLI::App& app) {
   auto opts = std::make_shared<FakeOptions>();
   CLI::App* cmd = app.add_subcommand("fake", "Apply one of the zoo's fake transforms (docs/zoo.md) to a motion file");
-  cmd->add_option("KIND", opts->kind, "The fake")->required()->check(CLI::IsMember(fake_kinds()));
+  cmd->add_option("KIND", opts->kind, "The fake")->required()->check(CLI::IsMember(han::validator::fake_kind_names()));
   cmd->add_option("FILE", opts->file, "Source motion (.json, or .csv in the LAFAN1→G1 convention)")->required();
   cmd->add_option("--out", opts->out, "Output file (.csv or .json; the format follows --format or the extension)")
       ->required();

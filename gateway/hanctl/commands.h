@@ -13,6 +13,8 @@ namespace hanctl {
 void register_crypto_commands(CLI::App& app);
 /// log root|prove|verify, db check (cli_log.cpp).
 void register_log_commands(CLI::App& app);
+/// eval: the gate on a folder of motions (cli_eval.cpp).
+void register_eval_commands(CLI::App& app);
 /// hash-motion (cli_motion.cpp).
 void register_motion_commands(CLI::App& app);
 /// validate (cli_validate.cpp).

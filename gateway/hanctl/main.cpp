@@ -7,6 +7,7 @@ int main(int argc, char** argv) {
   CLI::App app{"hanctl — Humanoid Network oracle gateway tools"};
   app.require_subcommand(1);
   hanctl::register_crypto_commands(app);
+  hanctl::register_eval_commands(app);
   hanctl::register_log_commands(app);
   hanctl::register_motion_commands(app);
   hanctl::register_validate_commands(app);

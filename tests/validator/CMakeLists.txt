@@ -17,3 +17,6 @@ han_add_gtest(test_zoo_confusion SOURCES test_zoo_confusion.cpp LIBS han::valida
 han_add_gtest(test_gate_cli SOURCES test_gate_cli.cpp LIBS han::validator LABELS fast)
 target_compile_definitions(test_gate_cli PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(test_gate_cli hanctl)
+han_add_gtest(test_eval SOURCES test_eval.cpp LIBS han::validator LABELS fast)
+target_compile_definitions(test_eval PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
+add_dependencies(test_eval hanctl)

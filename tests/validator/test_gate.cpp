@@ -1,6 +1,8 @@
 // The gate end to end on short motions, its config, bands and validatorId.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "han/validator/bands.h"
 #include "han/validator/motion_io.h"
 #include "han/validator/report.h"
@@ -44,17 +46,23 @@ TEST(Bands, RejectRules) {
   in.foot_skate_cm_s = 21;
   EXPECT_EQ(assign_band(in, c).band, 0);
   in.foot_skate_cm_s = 0;
-  in.kinematic_violations = {"joint_limit at frame 3"};
+  in.kinematic_violations = {Reason{"joint_limit", 3.2, 2.9, "left_knee_joint (frame 3)"}};
   const BandVerdict v = assign_band(in, c);
   EXPECT_EQ(v.band, 0);
   ASSERT_FALSE(v.reasons.empty());
-  EXPECT_NE(v.reasons[0].find("joint_limit"), std::string::npos);
+  EXPECT_EQ(v.reasons[0].code, "joint_limit");
+  EXPECT_EQ(v.reasons[0].value, 3.2);
   in.kinematic_violations.clear();
   in.residual_g_mean = c.reject_max_residual_mean_g + 0.01;
   EXPECT_EQ(assign_band(in, c).band, 0);
   in.residual_g_mean = 0;
   in.residual_g_peak = c.reject_max_residual_peak_g + 0.01;
   EXPECT_EQ(assign_band(in, c).band, 0);
+  in.residual_g_peak = std::numeric_limits<double>::quiet_NaN();  // a NaN metric must never pass
+  const BandVerdict nan = assign_band(in, c);
+  EXPECT_EQ(nan.band, 0);
+  ASSERT_FALSE(nan.reasons.empty());
+  EXPECT_EQ(nan.reasons[0].code, "residual_g_peak");
 }
 
 TEST(Bands, OptionalAssistLimitForAandB) {
@@ -121,7 +129,7 @@ TEST(Gate, StandingPassesWithBandA) {
   auto r = default_gate().run(feasible("stand", 3.0));
   ASSERT_TRUE(r.ok()) << r.error().detail;
   EXPECT_TRUE(r->survived);
-  EXPECT_EQ(r->band, 5) << (r->reasons.empty() ? "" : r->reasons[0]);
+  EXPECT_EQ(r->band, 5) << (r->reasons.empty() ? "" : r->reasons[0].text());
   EXPECT_LT(r->mpjpe_mm, 10);
   EXPECT_DOUBLE_EQ(r->tracked_s, r->duration_s);
   EXPECT_EQ(r->episode_hash, episode_hash(feasible("stand", 3.0)).hex());

@@ -29,7 +29,7 @@ TEST(ZooConfusion, DefaultBudgetSeparatesFeasibleFromFakes) {
     auto r = gate.run(z.motion, GateOptions{.assist_budget = std::nullopt, .keep_series = false});
     ASSERT_TRUE(r.ok()) << z.name << ": " << r.error().detail;
     std::string why;
-    for (const auto& s : r->reasons) why += (why.empty() ? "" : "; ") + s;
+    for (const auto& s : r->reasons) why += (why.empty() ? "" : "; ") + s.text();
     std::printf("%-28s %-5s %-4s %6.2f %7.1f %6.2f %6.3f %6.3f %4d  %s\n", z.name.c_str(),
                 z.feasible ? "feas" : "fake", r->survived ? "yes" : "no", r->tracked_s, r->mpjpe_mm,
                 r->foot_skate_cm_s, r->residual_g_mean, r->assist_g_mean, r->band, why.c_str());

@@ -1,46 +1,33 @@
 // SPEC §5.4: the band from the two stages' numbers. Reasons name every rule that held a motion back.
 #include "han/validator/bands.h"
 
-#include <cstdio>
-
 #include "gate_json.h"
 
 namespace han::validator {
 namespace {
 
-std::string fmt(const char* what, double value, const char* op, double limit) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%s %.4g %s %.4g", what, value, op, limit);
-  return buf;
-}
-
-std::vector<std::string> reject_reasons(const BandInput& in, const BandConfig& c) {
-  std::vector<std::string> r;
-  for (const std::string& v : in.kinematic_violations) r.push_back("kinematic: " + v);
-  if (in.tracked_s < c.reject_min_tracked_s) r.push_back(fmt("tracked_s", in.tracked_s, "<", c.reject_min_tracked_s));
-  if (in.foot_skate_cm_s > c.reject_max_skate_cm_s) {
-    r.push_back(fmt("foot_skate_cm_s", in.foot_skate_cm_s, ">", c.reject_max_skate_cm_s));
-  }
-  if (in.residual_g_mean > c.reject_max_residual_mean_g) {
-    r.push_back(fmt("residual_g_mean", in.residual_g_mean, ">", c.reject_max_residual_mean_g));
-  }
-  if (in.residual_g_peak > c.reject_max_residual_peak_g) {
-    r.push_back(fmt("residual_g_peak", in.residual_g_peak, ">", c.reject_max_residual_peak_g));
-  }
+std::vector<Reason> reject_reasons(const BandInput& in, const BandConfig& c) {
+  std::vector<Reason> r = in.kinematic_violations;
+  if (!(in.tracked_s >= c.reject_min_tracked_s)) r.push_back({"tracked_s", in.tracked_s, c.reject_min_tracked_s, "below"});
+  if (exceeds(in.foot_skate_cm_s, c.reject_max_skate_cm_s))
+    r.push_back({"foot_skate_cm_s", in.foot_skate_cm_s, c.reject_max_skate_cm_s, ""});
+  if (exceeds(in.residual_g_mean, c.reject_max_residual_mean_g))
+    r.push_back({"residual_g_mean", in.residual_g_mean, c.reject_max_residual_mean_g, ""});
+  if (exceeds(in.residual_g_peak, c.reject_max_residual_peak_g))
+    r.push_back({"residual_g_peak", in.residual_g_peak, c.reject_max_residual_peak_g, ""});
   return r;
 }
 
 // What keeps a surviving motion out of band `level` (4 = B, 5 = A).
-std::vector<std::string> quality_gaps(const BandInput& in, const BandConfig& c, int level) {
+std::vector<Reason> quality_gaps(const BandInput& in, const BandConfig& c, int level) {
   const double mu = level == 5 ? c.a_max_mpjpe_mm : c.b_max_mpjpe_mm;
   const double phi = level == 5 ? c.a_max_skate_cm_s : c.b_max_skate_cm_s;
-  const std::string tag = level == 5 ? "A: " : "B: ";
-  std::vector<std::string> r;
-  if (in.mpjpe_mm > mu) r.push_back(tag + fmt("mpjpe_mm", in.mpjpe_mm, ">", mu));
-  if (in.foot_skate_cm_s > phi) r.push_back(tag + fmt("foot_skate_cm_s", in.foot_skate_cm_s, ">", phi));
-  if (c.ab_max_assist_g >= 0 && in.assist_g_mean > c.ab_max_assist_g) {
-    r.push_back(tag + fmt("assist_g_mean", in.assist_g_mean, ">", c.ab_max_assist_g));
-  }
+  const std::string tag = level == 5 ? "a_" : "b_";
+  std::vector<Reason> r;
+  if (exceeds(in.mpjpe_mm, mu)) r.push_back({tag + "mpjpe_mm", in.mpjpe_mm, mu, ""});
+  if (exceeds(in.foot_skate_cm_s, phi)) r.push_back({tag + "foot_skate_cm_s", in.foot_skate_cm_s, phi, ""});
+  if (c.ab_max_assist_g >= 0 && exceeds(in.assist_g_mean, c.ab_max_assist_g))
+    r.push_back({tag + "assist_g_mean", in.assist_g_mean, c.ab_max_assist_g, ""});
   return r;
 }
 
@@ -53,8 +40,8 @@ BandVerdict assign_band(const BandInput& in, const BandConfig& c) {
     v.band = 0;
   } else if (!in.survived) {
     v.band = in.tracked_s < c.reduced_max_tracked_s ? 1 : 2;
-    v.reasons.push_back("not survived: " + fmt("tracked_s", in.tracked_s, in.tracked_s < c.reduced_max_tracked_s ? "<" : ">=",
-                                               c.reduced_max_tracked_s));
+    v.reasons.push_back({"not_survived", in.tracked_s, c.reduced_max_tracked_s,
+                         in.tracked_s < c.reduced_max_tracked_s ? "tracked less than the limit" : "tracked at least the limit"});
   } else if (auto gap_b = quality_gaps(in, c, 4); !gap_b.empty()) {
     v.band = 3;
     v.reasons = gap_b;

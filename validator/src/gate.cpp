@@ -20,7 +20,7 @@ ModelPtr model_for_rate(const mjModel* m, double pd_rate_hz) {
 
 Stage1Summary summarize(const Stage1Result& s1) {
   Stage1Summary s;
-  s.kinematic_violations = s1.reasons;
+  for (const auto& v : s1.violations) s.kinematic_violations.push_back(v.as_reason());
   s.residual_g_mean = s1.residual_g_mean;
   s.residual_g_peak = s1.residual_g_peak;
   s.foot_skate_cm_s = s1.foot_skate_cm_s;
@@ -30,10 +30,10 @@ Stage1Summary summarize(const Stage1Result& s1) {
   return s;
 }
 
-std::string fall_text(const Stage2Result& s2) {
+Reason fall_reason(const Stage2Result& s2) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%s at %.3f s", s2.fall_reason.c_str(), s2.tracked_s);
-  return buf;
+  return {"fall", s2.tracked_s, s2.duration_s, buf};
 }
 
 void copy_stage2(const Stage2Result& s2, GateResult& r) {
@@ -66,7 +66,7 @@ void apply_bands(const BandConfig& bc, GateResult& r) {
   r.band_name = v.name;
   r.multiplier = v.multiplier;
   r.reasons = std::move(v.reasons);
-  if (!r.survived) r.reasons.push_back(fall_text(r.stage2));
+  if (!r.survived) r.reasons.push_back(fall_reason(r.stage2));
 }
 
 }  // namespace

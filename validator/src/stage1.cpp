@@ -13,6 +13,11 @@ std::string KinematicViolation::reason() const {
          (count > 1 ? " (" + std::to_string(count) + " frames)" : "");
 }
 
+Reason KinematicViolation::as_reason() const {
+  return {code, value, limit, detail + " (frame " + std::to_string(frame) +
+                                  (count > 1 ? ", " + std::to_string(count) + " frames)" : ")")};
+}
+
 namespace {
 
 using stage1::GroupFlags;

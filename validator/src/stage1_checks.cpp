@@ -33,16 +33,22 @@ double quat_angle(const std::array<double, 4>& a, const std::array<double, 4>& b
 
 }  // namespace
 
-void ViolationLog::add(const std::string& code, int key, int frame, const std::string& detail) {
+void ViolationLog::add(const std::string& code, int key, int frame, double value, double limit,
+                       const std::string& detail) {
   auto [it, fresh] = first_.try_emplace({code, key});
+  KinematicViolation& v = it->second;
   if (fresh) {
-    it->second.code = code;
-    it->second.frame = frame;
-    it->second.count = 1;
-    it->second.detail = detail;
-  } else {
-    ++it->second.count;
+    v.code = code;
+    v.frame = frame;
+    v.count = 1;
+    v.value = value;
+    v.limit = limit;
+    v.detail = detail;
+    return;
   }
+  ++v.count;
+  if (std::isnan(v.value)) return;
+  if (std::isnan(value) || std::abs(value - limit) > std::abs(v.value - v.limit)) v.value = value;
 }
 
 std::vector<KinematicViolation> ViolationLog::sorted(int max_listed) const {
@@ -64,20 +70,20 @@ void check_joints(const mjModel* m, const QposLayout& layout, const Motion& moti
     const double hi = m->jnt_range[2 * jnt + 1] + c.joint_limit_tolerance_rad;
     for (std::size_t i = 0; i < fr.size(); ++i) {
       const double q = fr[i].joints[j];
-      if (!std::isfinite(q)) log.add("non_finite", static_cast<int>(j), static_cast<int>(i), joint_name(m, jnt));
+      if (!std::isfinite(q)) log.add("non_finite", static_cast<int>(j), static_cast<int>(i), q, 0, joint_name(m, jnt));
       if (limited && (q < lo || q > hi))
-        log.add("joint_limit", static_cast<int>(j), static_cast<int>(i),
+        log.add("joint_limit", static_cast<int>(j), static_cast<int>(i), q, q < lo ? lo : hi,
                 joint_name(m, jnt) + fmt(" %.4f rad outside the range ±tolerance (%.4f", q, q < lo ? lo : hi) + ")");
       if (i > 0) {
         const double v = std::abs(q - fr[i - 1].joints[j]) * fps;
         if (v > c.max_joint_speed_rad_s)
-          log.add("joint_speed", static_cast<int>(j), static_cast<int>(i),
+          log.add("joint_speed", static_cast<int>(j), static_cast<int>(i), v, c.max_joint_speed_rad_s,
                   joint_name(m, jnt) + fmt(" %.1f rad/s > %.1f", v, c.max_joint_speed_rad_s));
       }
       if (i > 0 && i + 1 < fr.size()) {
         const double a = std::abs(fr[i + 1].joints[j] - 2 * q + fr[i - 1].joints[j]) * fps * fps;
         if (a > c.max_joint_acc_rad_s2)
-          log.add("joint_acc", static_cast<int>(j), static_cast<int>(i),
+          log.add("joint_acc", static_cast<int>(j), static_cast<int>(i), a, c.max_joint_acc_rad_s2,
                   joint_name(m, jnt) + fmt(" %.0f rad/s² > %.0f", a, c.max_joint_acc_rad_s2));
       }
     }
@@ -93,10 +99,10 @@ void check_root(const Motion& motion, const Stage1Config& c, ViolationLog& log) 
     bool finite = true;
     for (double v : fr[i].root_pos) finite = finite && std::isfinite(v);
     for (double v : q) finite = finite && std::isfinite(v);
-    if (!finite) log.add("non_finite", -1, static_cast<int>(i), "root position or orientation");
+    if (!finite) log.add("non_finite", -1, static_cast<int>(i), NAN, 0, "root position or orientation");
     const double up = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);  // world z of the root's z axis
     if (up < min_up)
-      log.add("upside_down", 0, static_cast<int>(i),
+      log.add("upside_down", 0, static_cast<int>(i), std::acos(std::clamp(up, -1.0, 1.0)) * 180 / M_PI, c.max_root_tilt_deg,
               fmt("root tilted %.0f° from upright (max %.0f°)", std::acos(std::clamp(up, -1.0, 1.0)) * 180 / M_PI,
                   c.max_root_tilt_deg));
     if (i == 0) continue;
@@ -104,16 +110,16 @@ void check_root(const Motion& motion, const Stage1Config& c, ViolationLog& log) 
     const auto& p0 = fr[i - 1].root_pos;
     const double v = std::hypot(p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]) * fps;
     if (v > c.max_root_speed_m_s)
-      log.add("root_speed", 0, static_cast<int>(i), fmt("root moves %.2f m/s > %.2f", v, c.max_root_speed_m_s));
+      log.add("root_speed", 0, static_cast<int>(i), v, c.max_root_speed_m_s, fmt("root moves %.2f m/s > %.2f", v, c.max_root_speed_m_s));
     const double w = quat_angle(fr[i - 1].root_quat_wxyz, q) * fps;
     if (w > c.max_root_angular_speed_rad_s)
-      log.add("root_angular_speed", 0, static_cast<int>(i),
+      log.add("root_angular_speed", 0, static_cast<int>(i), w, c.max_root_angular_speed_rad_s,
               fmt("root turns %.1f rad/s > %.1f", w, c.max_root_angular_speed_rad_s));
     if (i + 1 < fr.size()) {
       const auto& p1 = fr[i + 1].root_pos;
       const double a = std::hypot(p1[0] - 2 * p[0] + p0[0], p1[1] - 2 * p[1] + p0[1], p1[2] - 2 * p[2] + p0[2]) * fps * fps;
       if (a > c.max_root_acc_m_s2)
-        log.add("root_acc", 0, static_cast<int>(i), fmt("root accelerates %.1f m/s² > %.1f", a, c.max_root_acc_m_s2));
+        log.add("root_acc", 0, static_cast<int>(i), a, c.max_root_acc_m_s2, fmt("root accelerates %.1f m/s² > %.1f", a, c.max_root_acc_m_s2));
     }
   }
 }
@@ -127,7 +133,7 @@ void check_floor(const mjModel* m, const FrameKinematics& k, const ContactLayout
       if (z < -tol) {
         const int body = contacts.points[static_cast<std::size_t>(p)].body;
         const char* n = mj_id2name(m, mjOBJ_BODY, body);
-        log.add("floor_penetration", body, f,
+        log.add("floor_penetration", body, f, -z, tol,
                 fmt("contact point %.0f %.3f m below the floor", p, -z) + " on " + (n ? n : "body"));
       }
     }
@@ -135,7 +141,7 @@ void check_floor(const mjModel* m, const FrameKinematics& k, const ContactLayout
     if (z < -tol) {
       const int body = k.min_body[static_cast<std::size_t>(f)];
       const char* n = mj_id2name(m, mjOBJ_BODY, body);
-      log.add("floor_penetration", body, f, std::string(n ? n : "body") + fmt1(" origin %.3f m below the floor", -z));
+      log.add("floor_penetration", body, f, -z, tol, std::string(n ? n : "body") + fmt1(" origin %.3f m below the floor", -z));
     }
   }
 }

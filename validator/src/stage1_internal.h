@@ -29,7 +29,8 @@ FrameKinematics frame_kinematics(const mjModel* m, mjData* d, const QposLayout& 
 /// Collects violations: the first per key (code and joint/body), with a count.
 class ViolationLog {
  public:
-  void add(const std::string& code, int key, int frame, const std::string& detail);
+  /// `value` beyond `limit` at `frame`; the worst value (by magnitude of the excess) is kept.
+  void add(const std::string& code, int key, int frame, double value, double limit, const std::string& detail);
   std::vector<KinematicViolation> sorted(int max_listed) const;
 
  private:

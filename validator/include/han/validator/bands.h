@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "han/eip712/result.h"
+#include "han/validator/reason.h"
 
 namespace han::validator {
 
@@ -32,7 +33,7 @@ struct BandInput {
   double tracked_s = 0;
   double mpjpe_mm = 0;
   double foot_skate_cm_s = 0;   ///< φ on the reference (stage 1)
-  std::vector<std::string> kinematic_violations;  ///< stage-1 hard violations, one text each
+  std::vector<Reason> kinematic_violations;  ///< stage-1 hard violations
   double residual_g_mean = 0, residual_g_peak = 0;
   double assist_g_mean = 0;
 };
@@ -41,7 +42,7 @@ struct BandVerdict {
   int band = 0;                 ///< 0 reject … 5 A
   std::string name;
   double multiplier = 0;
-  std::vector<std::string> reasons;  ///< why not a higher band (stable short codes with numbers)
+  std::vector<Reason> reasons;  ///< why not a higher band
 };
 
 BandVerdict assign_band(const BandInput& in, const BandConfig& c);

@@ -46,7 +46,7 @@ struct GateOptions {
 
 /// Stage-1 numbers the verdict and the report use.
 struct Stage1Summary {
-  std::vector<std::string> kinematic_violations;
+  std::vector<Reason> kinematic_violations;
   double residual_g_mean = 0, residual_g_peak = 0;
   double foot_skate_cm_s = 0;              ///< φ
   std::vector<double> peak_torque_ratio;   ///< implied by the contact-consistent inverse dynamics
@@ -64,7 +64,7 @@ struct GateResult {
   int band = 0;
   std::string band_name;
   double multiplier = 0;
-  std::vector<std::string> reasons;
+  std::vector<Reason> reasons;  ///< why not a higher band (empty for A)
   std::string fall_reason;
   std::string episode_hash;   ///< 0x… keccak of the canonical bytes
   std::string validator_id;   ///< 0x… for the budget actually used

@@ -11,6 +11,7 @@
 #include "han/validator/contact_dynamics.h"
 #include "han/validator/contacts.h"
 #include "han/validator/motion.h"
+#include "han/validator/reason.h"
 #include "han/validator/robot.h"
 
 namespace han::validator {
@@ -69,8 +70,11 @@ struct KinematicViolation {
                        ///< floor_penetration, upside_down, non_finite
   int frame = 0;
   int count = 1;       ///< frames with this code (and joint, where there is one)
+  double value = 0;    ///< the worst value over those frames (NaN for non_finite)
+  double limit = 0;    ///< the limit it broke
   std::string detail;  ///< e.g. "left_knee_joint 3.05 rad > max 2.8798 + 0.02"
   std::string reason() const;  ///< "joint_limit at frame 12: left_knee_joint …"
+  Reason as_reason() const;    ///< {code, value, limit, detail with the frame and count}
 };
 
 /// Per-frame series (one entry per inverse-dynamics sample) for reports.

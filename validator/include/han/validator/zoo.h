@@ -80,4 +80,13 @@ Motion make_nan_frame(const Motion& m, int frame, int column = 2);
 /// The motion without contact flags.
 Motion strip_contacts(const Motion& m);
 
+/// The fakes that apply to any motion, by name (`hanctl fake KIND`, `hanctl eval --fakes`): floating,
+/// sliding, teleport, timewarp3, timewarp5, ground_penetration, knee_hyperextension (both knees past
+/// their limit), upside_down, nan (a NaN in the middle frame).
+const std::vector<std::string>& fake_kind_names();
+
+/// Applies the named fake with its default parameters. Fails with `zoo_unknown_fake` (field "kind") or
+/// `zoo_robot_unsupported` (the robot has no knee joints).
+Result<Motion> make_fake(const Robot& robot, const std::string& kind, const Motion& m);
+
 }  // namespace han::validator

@@ -1,0 +1,137 @@
+// hanctl eval: the gate on every motion of a folder (windows, fakes), on all cores, with the per-clip
+// table, the confusion matrix and the reasons by code (the tables in docs/validator.md). The logic is
+// validator/eval.h; this file reads the options and prints.
+// Exit 0 whenever the evaluation ran, whatever the verdicts; 1 for unreadable input; 2 for bad options.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "commands.h"
+#include "han/validator/eval.h"
+#include "han/validator/gate.h"
+
+namespace hanctl {
+namespace {
+
+namespace hv = han::validator;
+
+struct EvalOptions {
+  std::string dir;
+  double fps = 30;
+  std::string labels;
+  std::optional<double> assist;
+  int jobs = 0;
+  bool json = false;
+  std::string csv;
+  double window_s = 0;
+  int max_windows = 0;
+  bool fakes = false;
+  bool rows = false;
+  std::string robot = "unitree_g1";
+  std::string robots_dir = HAN_ROBOTS_DIR;
+  std::string config = hv::default_gate_config_path();
+};
+
+std::string slurp_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw ExitError{1, "cannot read " + path};
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// A one-line bar redrawn in place on stderr.
+void draw_progress(std::size_t done, std::size_t total, double elapsed_s) {
+  constexpr int kWidth = 30;
+  const int filled = total > 0 ? static_cast<int>(kWidth * done / total) : kWidth;
+  std::fprintf(stderr, "\r[%s%s] %zu/%zu cases  %.0f s", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+               std::string(static_cast<std::size_t>(kWidth - filled), ' ').c_str(), done, total, elapsed_s);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+hv::EvalLoadOptions load_options(const EvalOptions& o) {
+  hv::EvalLoadOptions lo;
+  lo.csv_fps = o.fps;
+  lo.window_s = o.window_s;
+  lo.max_windows = o.max_windows;
+  lo.fakes = o.fakes;
+  if (!o.labels.empty()) {
+    auto labels = hv::parse_eval_labels(slurp_file(o.labels));
+    if (!labels) throw ExitError{1, describe(labels.error())};
+    lo.labels = std::move(*labels);
+  }
+  return lo;
+}
+
+void run_eval_command(const EvalOptions& o) {
+  if (!(o.fps >= 10 && o.fps <= 240)) throw ExitError{2, "--fps must be in [10, 240]"};
+  if (o.assist && !(*o.assist >= 0 && *o.assist <= 10)) throw ExitError{2, "--assist must be in [0, 10]"};
+  if (!(o.window_s >= 0)) throw ExitError{2, "--window must be ≥ 0"};
+  auto robot = hv::load_robot(o.robots_dir, o.robot);
+  if (!robot) throw ExitError{2, "cannot load robot " + o.robot + ": " + describe(robot.error())};
+  auto config = hv::load_gate_config(o.config);
+  if (!config) throw ExitError{2, "bad gate config: " + describe(config.error())};
+  auto gate = hv::Gate::create(*robot, *config);
+  if (!gate) throw ExitError{2, describe(gate.error())};
+  auto cases = hv::load_eval_cases(o.dir, *robot, load_options(o));
+  if (!cases) throw ExitError{1, describe(cases.error())};
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  hv::EvalRunOptions ro;
+  ro.assist_budget = o.assist;
+  ro.jobs = o.jobs;
+  ro.progress = [&](std::size_t done, std::size_t total) { draw_progress(done, total, elapsed()); };
+  const auto rows = hv::run_eval(*gate, *cases, ro);
+  const double wall = elapsed();
+  const auto summary = hv::summarize_eval(rows);
+  double sim_s = 0;
+  for (const auto& r : rows) sim_s += r.tracked_s;
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::fprintf(stderr, "%zu cases, %.1f s simulated in %.2f s wall on %d jobs: %.2f cases/s\n", rows.size(), sim_s,
+               wall, jobs, wall > 0 ? static_cast<double>(rows.size()) / wall : 0.0);
+
+  if (!o.csv.empty()) {
+    std::ofstream f(o.csv, std::ios::binary | std::ios::trunc);
+    f << hv::eval_rows_csv(rows);
+    if (!f) throw ExitError{1, "cannot write " + o.csv};
+  }
+  if (o.json) {
+    std::cout << hv::eval_json(rows, summary).dump() << "\n";
+    return;
+  }
+  if (o.rows) std::cout << hv::format_eval_rows(rows) << "\n";
+  std::cout << hv::format_eval_tables(summary);
+}
+
+}  // namespace
+
+void register_eval_commands(CLI::App& app) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* cmd = app.add_subcommand("eval", "Run the gate on every motion of a folder: per-clip table, confusion matrix");
+  cmd->add_option("DIR", o->dir, "Folder of motion files (.csv in the LAFAN1→G1 convention, .json)")->required();
+  cmd->add_option("--fps", o->fps, "Frame rate of the CSV files (default 30; g1_moves is 60)");
+  cmd->add_option("--labels", o->labels, "CSV of name,feasible|infeasible by file stem (default: all feasible)");
+  cmd->add_option("--assist", o->assist, "Assist budget B in m·g (overrides the config; 0 = pure physics)");
+  cmd->add_option("--jobs", o->jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_flag("--json", o->json, "Print one JSON object: every row and the summary");
+  cmd->add_option("--csv", o->csv, "Also write one CSV row per case to this file");
+  cmd->add_option("--window", o->window_s, "Cut each clip into consecutive windows of this many seconds");
+  cmd->add_option("--max-windows", o->max_windows, "At most this many windows per clip, spread evenly (default all)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_flag("--fakes", o->fakes, "Also evaluate every fake (hanctl fake kinds) made from each clip or window");
+  cmd->add_flag("--rows", o->rows, "Also print one line per case");
+  cmd->add_option("--robot", o->robot, "Robot profile under the robots folder (default unitree_g1)");
+  cmd->add_option("--robots-dir", o->robots_dir, "Robots folder (default: the project's robots/)");
+  cmd->add_option("--config", o->config, "Gate config (default: the project's config/gate.json)");
+  cmd->callback([o] { run_eval_command(*o); });
+}
+
+}  // namespace hanctl
