@@ -1,6 +1,9 @@
 // The gate end to end on short motions, its config, bands and validatorId.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "han/validator/bands.h"
 #include "han/validator/motion_io.h"
 #include "han/validator/report.h"
@@ -108,13 +111,75 @@ TEST(ValidatorId, ChangesWithEveryPart) {
     ASSERT_TRUE(back.ok()) << back.error().field;
     EXPECT_EQ((*back).*field, c.stage1.*field);
   }
+  const nlohmann::json params = to_json(default_config());
   Bytes other = g1().model_bytes;
   other.push_back(' ');
-  EXPECT_NE(make_validator_id("unitree_g1", other, to_json(default_config())).id,
-            make_validator_id("unitree_g1", g1().model_bytes, to_json(default_config())).id);
+  EXPECT_NE(make_validator_id("unitree_g1", other, g1().profile_bytes, params).id,
+            make_validator_id("unitree_g1", g1().model_bytes, g1().profile_bytes, params).id);
+  // The robot profile is part of the identity, not only the MJCF.
+  ASSERT_FALSE(g1().profile_bytes.empty());
+  Robot edited = g1();
+  edited.profile_bytes.push_back(' ');
+  EXPECT_NE(base.id, Gate::create(edited, default_config()).value().validator_id().id);
   const nlohmann::json j = to_json(base);
   EXPECT_EQ(j.at("validatorId"), base.id.hex());
-  EXPECT_TRUE(j.at("params").contains("tracker"));
+  EXPECT_EQ(j.at("profileKeccak"), base.profile_hash.hex());
+  EXPECT_EQ(j.at("params").at("controller").at("name"), "residual_force_tracker");
+  EXPECT_EQ(j.at("params").at("controller").at("params"), to_json(default_config().tracker));
+}
+
+// A plugged-in controller: the limp one (no torques, no assist) under its own name and parameters.
+class LimpFactory final : public ControllerFactory {
+ public:
+  explicit LimpFactory(double tag) : tag_(tag) {}
+  std::unique_ptr<TrackingController> make(const Robot& /*robot*/, double /*budget*/) const override {
+    class Limp final : public TrackingController {
+     public:
+      explicit Limp(double tag) : tag_(tag) {}
+      void reset(const mjModel* /*m*/, const TrackingReference& /*ref*/) override {}
+      void compute(const mjModel* m, const mjData* /*d*/, int /*step*/, ControlOutput& out) override {
+        out.torque.assign(static_cast<std::size_t>(m->nu), 0.0);
+      }
+      std::string name() const override { return "limp"; }
+      nlohmann::json params() const override { return {{"tag", tag_}}; }
+
+     private:
+      double tag_;
+    };
+    return std::make_unique<Limp>(tag_);
+  }
+
+ private:
+  double tag_;
+};
+
+TEST(Gate, TakesAControllerFactoryAndHashesIt) {
+  auto limp = Gate::create(g1(), default_config(), std::make_shared<LimpFactory>(1.0));
+  ASSERT_TRUE(limp.ok());
+  const ValidatorIdParts id = limp->validator_id();
+  EXPECT_NE(id.id, default_gate().validator_id().id);
+  EXPECT_EQ(nlohmann::json::parse(id.params_json).at("controller").at("name"), "limp");
+  EXPECT_NE(id.id, Gate::create(g1(), default_config(), std::make_shared<LimpFactory>(2.0)).value().validator_id().id);
+  auto r = limp->run(feasible("stand", 3.0));
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->survived);  // the gate ran the plugged controller, not the built-in tracker
+  EXPECT_EQ(r->fall_reason, "fall_height");
+  EXPECT_EQ(r->validator_id, id.id.hex());
+}
+
+TEST(Gate, RefusesAnInvalidAssistBudget) {
+  const Motion m = feasible("stand", 1.5);
+  for (double b : {-0.1, std::nan(""), std::numeric_limits<double>::infinity(), 11.0}) {
+    GateOptions o;
+    o.assist_budget = b;
+    auto r = default_gate().run(m, o);
+    ASSERT_FALSE(r.ok()) << b;
+    EXPECT_EQ(r.error().code, "assist_budget_invalid");
+    EXPECT_EQ(r.error().field, "assist_budget");
+  }
+  GateConfig c = default_config();
+  c.tracker.assist_budget = -1;
+  EXPECT_EQ(Gate::create(g1(), c).error().field, "tracker.assist_budget");
 }
 
 TEST(Gate, StandingPassesWithBandA) {

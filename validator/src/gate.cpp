@@ -1,7 +1,8 @@
-// The gate: stage 1, the tracking reference, stage 2 under the built-in tracker, bands, identity.
+// The gate: stage 1, the tracking reference, stage 2 under the gate's controller, bands, identity.
 #include "han/validator/gate.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "han/validator/tracking_reference.h"
@@ -10,13 +11,24 @@
 namespace han::validator {
 namespace {
 
-// The gate's own copy of the robot model with the control period as timestep (the robot's MJCF may
-// say otherwise); shared read-only by every run.
-ModelPtr model_for_rate(const mjModel* m, double pd_rate_hz) {
-  mjModel* copy = mj_copyModel(nullptr, m);
-  copy->opt.timestep = 1.0 / pd_rate_hz;
-  return ModelPtr(copy, ModelDeleter{});
+// The gate's own copy of the robot model, shared read-only by every run: the control period as timestep
+// (the robot's MJCF may say otherwise), and the actuators as raw torque motors. A ctrl or force clamp
+// would cut the command before MuJoCo's implicit damping is subtracted, taking authority away from a
+// joint that is inside its limit; the controller bounds the received torque instead (controller.h).
+Result<ModelPtr> gate_model(const mjModel* m, double pd_rate_hz) {
+  return guarded_mujoco("model_copy_failed", "robot", [&]() -> Result<ModelPtr> {
+    ModelPtr copy(mj_copyModel(nullptr, m), ModelDeleter{});
+    mjModel* g = const_cast<mjModel*>(copy.get());  // ours alone until returned
+    g->opt.timestep = 1.0 / pd_rate_hz;
+    for (int a = 0; a < g->nu; ++a) {
+      g->actuator_ctrllimited[a] = 0;
+      g->actuator_forcelimited[a] = 0;
+    }
+    return copy;
+  });
 }
+
+bool valid_budget(double b) { return std::isfinite(b) && b >= 0 && b <= 10; }
 
 Stage1Summary summarize(const Stage1Result& s1) {
   Stage1Summary s;
@@ -71,23 +83,49 @@ void apply_bands(const BandConfig& bc, GateResult& r) {
 
 }  // namespace
 
-Result<Gate> Gate::create(Robot robot, GateConfig config) {
+Result<Gate> Gate::create(Robot robot, GateConfig config, std::shared_ptr<const ControllerFactory> controller) {
   install_mujoco_handlers();
   if (!robot.model) return make_error("robot_profile_invalid", "robot has no model", "robot");
   if (robot.actuator_ids.size() != robot.profile.joints.size()) {
     return make_error("robot_profile_invalid", "every joint needs an actuator", "robot.joints");
   }
-  robot.model = model_for_rate(robot.model.get(), config.tracker.pd_rate_hz);
-  return Gate(std::move(robot), std::move(config));
+  if (!valid_budget(config.tracker.assist_budget)) {
+    return make_error("config_invalid", "assist budget must be finite, 0 to 10", "tracker.assist_budget");
+  }
+  auto model = gate_model(robot.model.get(), config.tracker.pd_rate_hz);
+  if (!model) return model.error();
+  robot.model = std::move(*model);
+  if (!controller) controller = residual_force_tracker_factory(config.tracker);
+  Gate gate(std::move(robot), std::move(config), std::move(controller));
+  gate.default_id_ = gate.compute_validator_id(gate.config_.tracker.assist_budget);
+  return gate;
+}
+
+ValidatorIdParts Gate::compute_validator_id(double assist_budget) const {
+  const auto ctl = controller_->make(robot_, assist_budget);
+  const nlohmann::json params = {
+      {"controller", {{"name", ctl->name()}, {"params", ctl->params()}}},
+      {"assist_budget", assist_budget},
+      {"timestep_s", robot_.model->opt.timestep},
+      {"fall", to_json(config_.fall)},
+      {"bands", to_json(config_.bands)},
+      {"stage1", to_json(config_.stage1)}};
+  return make_validator_id(robot_.profile.name, robot_.model_bytes, robot_.profile_bytes, params);
 }
 
 ValidatorIdParts Gate::validator_id(std::optional<double> assist_budget) const {
-  GateConfig c = config_;
-  if (assist_budget) c.tracker.assist_budget = *assist_budget;
-  return make_validator_id(robot_.profile.name, robot_.model_bytes, to_json(c));
+  if (!assist_budget || *assist_budget == config_.tracker.assist_budget) return default_id_;
+  return compute_validator_id(*assist_budget);
 }
 
 Result<GateResult> Gate::run(const Motion& motion, const GateOptions& options) const {
+  if (options.assist_budget && !valid_budget(*options.assist_budget)) {
+    return make_error("assist_budget_invalid", "assist budget must be a finite number from 0 to 10", "assist_budget");
+  }
+  return guarded_mujoco("simulation_failed", "gate", [&] { return run_unguarded(motion, options); });
+}
+
+Result<GateResult> Gate::run_unguarded(const Motion& motion, const GateOptions& options) const {
   const auto t0 = std::chrono::steady_clock::now();
   if (motion.joint_count != static_cast<int>(robot_.profile.joints.size())) {
     return make_error("motion_joint_count", "motion joint count differs from the robot's", "frames[0].joints");
@@ -97,9 +135,8 @@ Result<GateResult> Gate::run(const Motion& motion, const GateOptions& options) c
   if (!s1) return s1.error();
   auto ref = build_tracking_reference(robot_, m, motion, *s1, config_.stage1);
   if (!ref) return ref.error();
-  TrackerConfig tc = config_.tracker;
-  if (options.assist_budget) tc.assist_budget = *options.assist_budget;
-  auto controller = make_residual_force_tracker(robot_, tc);
+  const double budget = options.assist_budget.value_or(config_.tracker.assist_budget);
+  auto controller = controller_->make(robot_, budget);
   auto s2 = run_stage2(robot_, m, *ref, *controller, config_.fall, motion.fps);
   if (!s2) return s2.error();
 
@@ -108,7 +145,7 @@ Result<GateResult> Gate::run(const Motion& motion, const GateOptions& options) c
   r.residual_g_mean = s1->residual_g_mean;
   r.residual_g_peak = s1->residual_g_peak;
   r.foot_skate_cm_s = s1->foot_skate_cm_s;
-  r.assist_budget = tc.assist_budget;
+  r.assist_budget = budget;
   r.stage2 = std::move(*s2);
   copy_stage2(r.stage2, r);
   apply_bands(config_.bands, r);
@@ -119,7 +156,7 @@ Result<GateResult> Gate::run(const Motion& motion, const GateOptions& options) c
     r.stage1.frame_contacts.clear();
   }
   r.episode_hash = episode_hash(motion).hex();
-  r.validator_id = validator_id(tc.assist_budget).id.hex();
+  r.validator_id = validator_id(budget).id.hex();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -147,6 +184,9 @@ nlohmann::json metrics_json(const GateResult& r) {
           {"kinematic_violations", r.stage1.kinematic_violations},
           {"peak_torque_ratio_stage1", r.stage1.peak_torque_ratio},
           {"peak_torque_ratio_sim", r.stage2.peak_torque_ratio},
+          {"torque_excess_worst", r.stage2.torque_excess_worst},
+          {"torque_excess_mean", r.stage2.torque_excess_mean},
+          {"torque_excess_steps_over_5pct", r.stage2.torque_excess_steps_over_5pct},
           {"episode_hash", r.episode_hash},
           {"validator_id", r.validator_id},
           {"sim_seconds", r.sim_seconds}};

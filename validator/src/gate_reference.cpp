@@ -5,7 +5,7 @@
 
 #include "han/validator/contact_dynamics.h"
 #include "han/validator/resample.h"
-#include "tracker_assist.h"
+#include "tracker_centroidal.h"
 
 namespace han::validator {
 namespace {
@@ -64,10 +64,24 @@ void ground_reference(const mjModel* m, const ContactLayout& cl, int root_z_adr,
   }
 }
 
-void fill_feedforward(const Robot& robot, const mjModel* m, const QposLayout& layout, const ContactLayout& cl,
-                      const Stage1Config& s1, TrackingReference& ref, mjData* d) {
+// The residual base wrench of the inverse dynamics (force at the root origin, torque in the root frame:
+// the free joint's generalized force) as a world force at the whole-body CoM and a world torque, the form
+// the root assist applies. `d` holds the kinematics of the solved state.
+void residual_at_com(const mjData* d, int root_body, const std::array<double, 6>& r, double* out) {
+  double torque[3], arm[3], moment[3];
+  mju_mulMatVec(torque, d->xmat + 9 * root_body, r.data() + 3, 3, 3);
+  mju_sub3(arm, d->subtree_com, d->xpos + 3 * root_body);
+  mju_cross(moment, arm, r.data());
+  mju_copy3(out, r.data());
+  mju_sub3(out + 3, torque, moment);
+}
+
+// Feedforward torques and the residual wrench from the contact-consistent inverse dynamics per sample.
+void fill_dynamics(const Robot& robot, const mjModel* m, const QposLayout& layout, const ContactLayout& cl,
+                   const Stage1Config& s1, TrackingReference& ref, mjData* d) {
   ContactDynamics dyn(m, layout, s1.dynamics);
   ref.feedforward.assign(static_cast<std::size_t>(ref.samples()) * m->nu, 0.0);
+  ref.residual.assign(static_cast<std::size_t>(ref.samples()) * 6, 0.0);
   std::vector<ContactPoint> active;
   for (int k = 0; k < ref.samples(); ++k) {
     active.clear();
@@ -79,19 +93,24 @@ void fill_feedforward(const Robot& robot, const mjModel* m, const QposLayout& la
     const ContactDynamicsResult& r = dyn.solve(d, ref.qpos_at(k), ref.qvel_at(k), ref.qacc_at(k), active);
     double* ff = ref.feedforward.data() + static_cast<std::size_t>(k) * m->nu;
     for (std::size_t j = 0; j < r.joint_torque.size(); ++j) ff[robot.actuator_ids[j]] = r.joint_torque[j];
+    residual_at_com(d, robot.root_body_id, r.residual, ref.residual.data() + static_cast<std::size_t>(k) * 6);
   }
 }
 
 void fill_com(const mjModel* m, TrackingReference& ref, mjData* d) {
   ref.com.resize(static_cast<std::size_t>(ref.samples()) * 3);
   ref.com_vel.resize(ref.com.size());
+  ref.ang_vel.resize(ref.com.size());
   for (int k = 0; k < ref.samples(); ++k) {
     mju_copy(d->qpos, ref.qpos_at(k), m->nq);
     mju_copy(d->qvel, ref.qvel_at(k), m->nv);
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_comVel(m, d);
-    whole_body_com(m, d, ref.com.data() + 3 * k, ref.com_vel.data() + 3 * k);
+    const Centroidal c = centroidal_state(m, d);
+    mju_copy3(ref.com.data() + 3 * k, c.com.data());
+    mju_copy3(ref.com_vel.data() + 3 * k, c.com_vel.data());
+    mju_copy3(ref.ang_vel.data() + 3 * k, c.ang_vel.data());
   }
 }
 
@@ -117,7 +136,7 @@ Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjM
   DataPtr d = make_data(m);
   ground_reference(m, *cl, layout->root_qpos_adr + 2, s1config.floor_penetration_tolerance_m, static_cast<int>(std::lround(0.05 / ref.dt)), ref,
                    d.get());
-  fill_feedforward(robot, m, *layout, *cl, s1config, ref, d.get());
+  fill_dynamics(robot, m, *layout, *cl, s1config, ref, d.get());
   fill_com(m, ref, d.get());
   return ref;
 }

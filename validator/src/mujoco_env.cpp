@@ -23,15 +23,12 @@ void install_mujoco_handlers() {
 
 Result<ModelPtr> load_mjcf(const std::string& path) {
   install_mujoco_handlers();
-  std::array<char, 1024> err{};
-  mjModel* m = nullptr;
-  try {
-    m = mj_loadXML(path.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
-  } catch (const MujocoError& e) {
-    return make_error("model_load_failed", e.what(), path);
-  }
-  if (m == nullptr) return make_error("model_load_failed", err.data(), path);
-  return ModelPtr(m, ModelDeleter{});
+  return guarded_mujoco("model_load_failed", path, [&]() -> Result<ModelPtr> {
+    std::array<char, 1024> err{};
+    mjModel* m = mj_loadXML(path.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
+    if (m == nullptr) return make_error("model_load_failed", err.data(), path);
+    return ModelPtr(m, ModelDeleter{});
+  });
 }
 
 DataPtr make_data(const mjModel* m) { return DataPtr(mj_makeData(m)); }

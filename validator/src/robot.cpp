@@ -141,7 +141,10 @@ Result<Robot> load_robot_profile(const std::string& profile_path) {
   auto model = load_mjcf(mjcf.string());
   if (!model) return model.error();
   auto robot = bind_robot(std::move(*profile), std::move(*model), std::move(*bytes));
-  if (robot) robot->mjcf_path = mjcf.string();
+  if (robot) {
+    robot->mjcf_path = mjcf.string();
+    robot->profile_bytes = std::move(*text);
+  }
   return robot;
 }
 

@@ -40,11 +40,22 @@ std::string new_warning(const mjData* d, const std::array<int, mjNWARNING>& befo
   return {};
 }
 
+// The run's own model: the controller's joint damping is written into dof_damping each step.
+std::unique_ptr<mjModel, ModelDeleter> copy_model(const mjModel* m) {
+  return std::unique_ptr<mjModel, ModelDeleter>(mj_copyModel(nullptr, m));
+}
+
 class Simulation {
  public:
   Simulation(const Robot& robot, const mjModel* m, const TrackingReference& ref, TrackingController& ctl,
              const FallCriterion& fall, double fps)
-      : robot_(robot), m_(m), ref_(ref), ctl_(ctl), fall_(fall), metrics_(robot, m, ref, fps), d_(make_data(m)) {}
+      : robot_(robot), model_(copy_model(m)), m_(model_.get()), ref_(ref), ctl_(ctl), fall_(fall),
+        metrics_(robot, m_, ref, fps), d_(make_data(m_)), base_damping_(m->dof_damping, m->dof_damping + m->nv) {
+    for (int a = 0; a < m_->nu; ++a) {
+      const bool joint = m_->actuator_trntype[a] == mjTRN_JOINT;
+      actuator_dof_.push_back(joint ? m_->jnt_dofadr[m_->actuator_trnid[2 * a]] : -1);
+    }
+  }
 
   Stage2Result run() {
     start();
@@ -63,6 +74,7 @@ class Simulation {
       apply(out_);
       metrics_.command(out_);
       mj_step2(m_, d_.get());
+      metrics_.received(d_.get(), out_);
       if (std::string why = new_warning(d_.get(), warnings_); !why.empty()) {
         res_.fall_reason = why;
         ++step;
@@ -89,10 +101,17 @@ class Simulation {
     ctl_.reset(m_, ref_);
   }
 
-  // Torques as commanded; the assist force acts at the whole-body CoM, so the root body (where
-  // xfrc_applied acts, at its own CoM) also gets the moment of that offset.
+  // Commands as given, the controller's damping on each actuated dof (qfrc_passive recomputed, so the
+  // explicit and the implicit part of the damping agree); the assist force acts at the whole-body CoM, so
+  // the root body (where xfrc_applied acts, at its own CoM) also gets the moment of that offset.
   void apply(const ControlOutput& out) {
-    for (int a = 0; a < m_->nu; ++a) d_->ctrl[a] = out.torque[static_cast<std::size_t>(a)];
+    for (int a = 0; a < m_->nu; ++a) {
+      const auto k = static_cast<std::size_t>(a);
+      d_->ctrl[a] = out.torque[k];
+      const int dof = actuator_dof_[k];
+      if (dof >= 0) m_->dof_damping[dof] = base_damping_[static_cast<std::size_t>(dof)] + (out.joint_damping.empty() ? 0.0 : out.joint_damping[k]);
+    }
+    mj_passive(m_, d_.get());
     double* xfrc = d_->xfrc_applied + 6 * root_body_;
     double arm[3], moment[3];
     mju_sub3(arm, d_->subtree_com, d_->xipos + 3 * root_body_);
@@ -104,7 +123,8 @@ class Simulation {
   }
 
   const Robot& robot_;
-  const mjModel* m_;
+  std::unique_ptr<mjModel, ModelDeleter> model_;
+  mjModel* m_;
   const TrackingReference& ref_;
   TrackingController& ctl_;
   FallCriterion fall_;
@@ -112,6 +132,8 @@ class Simulation {
   DataPtr d_;
   ControlOutput out_;
   Stage2Result res_;
+  std::vector<double> base_damping_;   ///< the robot's own passive damping per dof
+  std::vector<int> actuator_dof_;      ///< dof driven by each actuator, −1 for non-joint transmissions
   std::array<int, mjNWARNING> warnings_{};
   int root_qadr_ = 0, root_body_ = 0;
 };
@@ -120,16 +142,13 @@ class Simulation {
 
 Result<Stage2Result> run_stage2(const Robot& robot, const mjModel* m, const TrackingReference& ref,
                                 TrackingController& controller, const FallCriterion& fall, double fps) {
-  install_mujoco_handlers();
   if (ref.samples() < 2 || ref.nq != m->nq || ref.nv != m->nv) {
     return make_error("reference_invalid", "reference does not match the model", "reference");
   }
-  try {
+  return guarded_mujoco("simulation_failed", "stage2", [&]() -> Result<Stage2Result> {
     Simulation sim(robot, m, ref, controller, fall, fps);
     return sim.run();
-  } catch (const MujocoError& e) {
-    return make_error("simulation_failed", e.what(), "stage2");
-  }
+  });
 }
 
 }  // namespace han::validator

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tracker_centroidal.h"
+
 namespace han::validator {
 namespace {
 
-constexpr double kGravity = 9.81;
+constexpr double kExcessReported = 0.05;  // the bar: the fraction of steps more than 5 % over
 
 double dist3(const double* a, const double* b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
@@ -22,9 +24,7 @@ double mean(const std::vector<double>& v) {
 
 Stage2Metrics::Stage2Metrics(const Robot& robot, const mjModel* m, const TrackingReference& ref, double fps)
     : robot_(robot), m_(m), ref_(ref), fps_(fps) {
-  double mass = 0;
-  for (int b = 1; b < m->nbody; ++b) mass += m->body_mass[b];
-  weight_ = mass * kGravity;
+  weight_ = mass_of(m) * gravity_of(m);
   for (int f = 0; f < 2; ++f) foot_body_[f] = mj_name2id(m, mjOBJ_BODY, robot.profile.feet[f].body.c_str());
   const int last = ref.samples() - 1;
   for (int k = 0;; ++k) {
@@ -39,6 +39,7 @@ Stage2Metrics::Stage2Metrics(const Robot& robot, const mjModel* m, const Trackin
     ref_samples_.push_back(sample_of(d.get()));
   }
   peak_ratio_.assign(robot.profile.joints.size(), 0.0);
+  last_received_.assign(robot.profile.joints.size(), 0.0);
 }
 
 Stage2Metrics::Sample Stage2Metrics::sample_of(const mjData* d) const {
@@ -87,13 +88,11 @@ void Stage2Metrics::observe(const mjData* d, int step, const ControlOutput& last
   f.sim_contact = sim_contacts(d);
   f.assist_force_g = mju_norm3(last.assist_force.data()) / weight_;
   f.assist_torque_g = mju_norm3(last.assist_torque.data()) / weight_;
-  std::vector<double> tau(robot_.profile.joints.size(), 0.0);
-  for (std::size_t j = 0; j < tau.size() && !last.torque.empty(); ++j) {
-    tau[j] = last.torque[static_cast<std::size_t>(robot_.actuator_ids[j])];
-    f.max_torque_ratio = std::max(f.max_torque_ratio, std::abs(tau[j]) / robot_.profile.torque_limits[j]);
+  for (std::size_t j = 0; j < last_received_.size(); ++j) {
+    f.max_torque_ratio = std::max(f.max_torque_ratio, std::abs(last_received_[j]) / robot_.profile.torque_limits[j]);
   }
   frames_.push_back(f);
-  torques_.push_back(std::move(tau));
+  torques_.push_back(last_received_);
 }
 
 void Stage2Metrics::command(const ControlOutput& out) {
@@ -101,10 +100,22 @@ void Stage2Metrics::command(const ControlOutput& out) {
   assist_sum_ += a;
   assist_peak_ = std::max(assist_peak_, a);
   ++steps_;
+}
+
+void Stage2Metrics::received(const mjData* d, const ControlOutput& out) {
+  double excess = 0;
   for (std::size_t j = 0; j < peak_ratio_.size(); ++j) {
-    const double t = std::abs(out.torque[static_cast<std::size_t>(robot_.actuator_ids[j])]);
-    peak_ratio_[j] = std::max(peak_ratio_[j], t / robot_.profile.torque_limits[j]);
+    const auto a = static_cast<std::size_t>(robot_.actuator_ids[j]);
+    const double damping = out.joint_damping.empty() ? 0.0 : out.joint_damping[a];
+    last_received_[j] = out.torque[a] - damping * d->qvel[robot_.joint_dof_adr[j]];
+    const double ratio = std::abs(last_received_[j]) / robot_.profile.torque_limits[j];
+    peak_ratio_[j] = std::max(peak_ratio_[j], ratio);
+    excess = std::max(excess, ratio - 1.0);
   }
+  excess_sum_ += excess;
+  excess_peak_ = std::max(excess_peak_, excess);
+  if (excess > kExcessReported) ++excess_steps_;
+  ++torque_steps_;
 }
 
 void Stage2Metrics::finish(Stage2Result& res) {
@@ -154,6 +165,11 @@ void Stage2Metrics::finish(Stage2Result& res) {
   res.peak_torque_ratio = peak_ratio_;
   res.assist_g_mean = steps_ > 0 ? assist_sum_ / static_cast<double>(steps_) : 0.0;
   res.assist_g_peak = assist_peak_;
+  if (torque_steps_ > 0) {
+    res.torque_excess_worst = excess_peak_;
+    res.torque_excess_mean = excess_sum_ / static_cast<double>(torque_steps_);
+    res.torque_excess_steps_over_5pct = static_cast<double>(excess_steps_) / static_cast<double>(torque_steps_);
+  }
   res.frames = std::move(frames_);
   res.frame_torques = std::move(torques_);
 }

@@ -1,5 +1,6 @@
-// Stage-2 measurements: per-frame errors at the motion's frame rate, assist and torque statistics per
-// step, and the summary metrics (μ, world MPJPE, E_vel, E_acc, simulated foot skate). Internal.
+// Stage-2 measurements: per-frame errors at the motion's frame rate, assist and received-torque
+// statistics per step, and the summary metrics (μ, world MPJPE, E_vel, E_acc, simulated foot skate).
+// Internal.
 #pragma once
 
 #include <array>
@@ -19,8 +20,10 @@ class Stage2Metrics {
   /// The state in `d` at control step `step` (kinematics computed); `last` is the command in force.
   void observe(const mjData* d, int step, const ControlOutput& last, double height_dev, double orient_dev,
                double horiz_dev);
-  /// A command about to be applied for one step.
+  /// A command about to be applied for one step (its assist).
   void command(const ControlOutput& out);
+  /// After the step: the torque each joint received, out.torque − out.joint_damping·q̇ (end-of-step q̇).
+  void received(const mjData* d, const ControlOutput& out);
   void finish(Stage2Result& res);
 
  private:
@@ -44,8 +47,10 @@ class Stage2Metrics {
   std::vector<Stage2Frame> frames_;
   std::vector<std::vector<double>> torques_;
   std::vector<double> peak_ratio_;
+  std::vector<double> last_received_;       ///< per profile joint, N·m
   double assist_sum_ = 0, assist_peak_ = 0;
-  long steps_ = 0;
+  double excess_sum_ = 0, excess_peak_ = 0;
+  long steps_ = 0, torque_steps_ = 0, excess_steps_ = 0;
 };
 
 }  // namespace han::validator

@@ -1,5 +1,6 @@
-// Residual force control: joint stable-PD + contact-consistent feedforward, clipped to the torque limits,
-// and a bounded world wrench on the whole-body CoM toward the reference (tracker.h).
+// Residual force control: joint PD with implicit damping + contact-consistent feedforward, the received
+// torque kept within the limits, and a bounded world wrench on the whole-body CoM toward the reference
+// (tracker.h).
 #include "han/validator/tracker.h"
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 
 #include "gate_json.h"
 #include "tracker_assist.h"
+#include "tracker_balance.h"
 
 namespace han::validator {
 namespace {
@@ -18,6 +20,7 @@ class ResidualForceTracker final : public TrackingController {
   void reset(const mjModel* m, const TrackingReference& ref) override {
     ref_ = &ref;
     assist_.reset(m, robot_, c_, ref);
+    balance_.reset(m, robot_);
     setup_joint_gains(m, ref);
     outer_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (c_.outer_rate_hz * ref.dt))));
   }
@@ -25,8 +28,16 @@ class ResidualForceTracker final : public TrackingController {
   void compute(const mjModel* m, const mjData* d, int step, ControlOutput& out) override {
     const int i = std::min(step, ref_->samples() - 1);
     out.torque.assign(static_cast<std::size_t>(m->nu), 0.0);
-    joint_torques(m, d, i, out.torque);
-    if (step % outer_every_ == 0) assist_.update(m, d, i, held_);
+    out.joint_damping.assign(static_cast<std::size_t>(m->nu), 0.0);
+    extra_.assign(static_cast<std::size_t>(m->nu), 0.0);
+    const bool assist_now = c_.assist_budget > 0 && step % outer_every_ == 0;
+    if (assist_now || c_.balance_gain > 0) {
+      const Centroidal c = centroidal_state(m, d);
+      const AssistWrench pd = assist_.pd(d, i, c);
+      if (c_.balance_gain > 0) balance_.add(m, d, scaled(pd, c_.balance_gain), c.com.data(), extra_);
+      if (assist_now) assist_.update(i, pd, held_);
+    }
+    joint_torques(d, i, out);
     out.assist_force = held_.force;
     out.assist_torque = held_.torque;
   }
@@ -40,8 +51,8 @@ class ResidualForceTracker final : public TrackingController {
     double kp, kd, limit;
   };
 
-  // kp from the torque limit; kd critically damped against the dof's own inertia at the first frame
-  // (mass-matrix diagonal, armature included), so light wrists and heavy hips are damped alike.
+  // kp from the torque limit; kd damps the dof's own inertia (mass-matrix diagonal at the first frame,
+  // armature included) at the configured ratio, so light wrists and heavy hips are damped alike.
   void setup_joint_gains(const mjModel* m, const TrackingReference& ref) {
     DataPtr scratch = make_data(m);
     mju_copy(scratch->qpos, ref.qpos_at(0), m->nq);
@@ -50,27 +61,34 @@ class ResidualForceTracker final : public TrackingController {
     mj_fullM(m, full.data(), scratch->qM);
     gains_.assign(static_cast<std::size_t>(m->nu), JointGain{});
     for (std::size_t k = 0; k < robot_.joint_qpos_adr.size(); ++k) {
-      const int act = robot_.actuator_ids[k];
       const int dof = robot_.joint_dof_adr[k];
       const double limit = robot_.profile.torque_limits[k];
       const double kp = c_.kp_per_limit * limit;
       const double inertia = full[static_cast<std::size_t>(dof) * m->nv + dof];
-      gains_[act] = {robot_.joint_qpos_adr[k], dof, kp, 2.0 * c_.damping_ratio * std::sqrt(kp * inertia), limit};
+      gains_[static_cast<std::size_t>(robot_.actuator_ids[k])] = {robot_.joint_qpos_adr[k], dof, kp,
+                                                                  2.0 * c_.damping_ratio * std::sqrt(kp * inertia), limit};
     }
   }
 
-  // Stable PD (Tan et al. 2011, position term one step ahead): stiff gains stay stable at 500 Hz.
-  void joint_torques(const mjModel* m, const mjData* d, int i, std::vector<double>& tau) const {
+  // The joint is to receive clip(kp·e + kd·(q̇_ref − q̇) + ff). The −kd·q̇ part is integrated implicitly
+  // (damping kd on the dof, so it acts on the end-of-step velocity: stiff gains stay stable at 500 Hz);
+  // the command adds kd·q̇ back so that what the joint receives is the clipped torque. A saturated joint
+  // gets no damping that step: it receives exactly its limit.
+  void joint_torques(const mjData* d, int i, ControlOutput& out) const {
     const double* qr = ref_->qpos_at(i);
     const double* vr = ref_->qvel_at(i);
     const double* ff = ref_->feedforward_at(i);
-    const double dt = m->opt.timestep;
-    for (int a = 0; a < m->nu; ++a) {
+    for (std::size_t a = 0; a < gains_.size(); ++a) {
       const JointGain& g = gains_[a];
       const double v = d->qvel[g.dadr];
-      double t = g.kp * (qr[g.qadr] - d->qpos[g.qadr] - dt * v) + g.kd * (vr[g.dadr] - v);
+      double t = g.kp * (qr[g.qadr] - d->qpos[g.qadr]) + g.kd * (vr[g.dadr] - v) + extra_[a];
       if (ff != nullptr) t += c_.feedforward_gain * ff[a];
-      tau[a] = std::clamp(t, -g.limit, g.limit);
+      if (std::abs(t) < g.limit) {
+        out.torque[a] = t + g.kd * v;
+        out.joint_damping[a] = g.kd;
+      } else {
+        out.torque[a] = std::copysign(g.limit, t);
+      }
     }
   }
 
@@ -78,9 +96,30 @@ class ResidualForceTracker final : public TrackingController {
   TrackerConfig c_;
   const TrackingReference* ref_ = nullptr;
   std::vector<JointGain> gains_;
+  static AssistWrench scaled(AssistWrench w, double k) {
+    mju_scl3(w.force.data(), w.force.data(), k);
+    mju_scl3(w.torque.data(), w.torque.data(), k);
+    return w;
+  }
+
   RootAssist assist_;
+  LegBalance balance_;
   AssistWrench held_;
-  int outer_every_ = 10;
+  std::vector<double> extra_;  ///< balance-layer torques this step, actuator order
+  int outer_every_ = 1;
+};
+
+class ResidualForceTrackerFactory final : public ControllerFactory {
+ public:
+  explicit ResidualForceTrackerFactory(const TrackerConfig& c) : c_(c) {}
+  std::unique_ptr<TrackingController> make(const Robot& robot, double assist_budget) const override {
+    TrackerConfig c = c_;
+    c.assist_budget = assist_budget;
+    return make_residual_force_tracker(robot, c);
+  }
+
+ private:
+  TrackerConfig c_;
 };
 
 }  // namespace
@@ -99,6 +138,8 @@ Result<TrackerConfig> tracker_config_from_json(const nlohmann::json& j, const st
   f.number("com_kd", c.com_kd, 0, 1e4);
   f.number("rot_kp", c.rot_kp, 0, 1e5);
   f.number("rot_kd", c.rot_kd, 0, 1e4);
+  f.number("residual_feedforward_gain", c.residual_feedforward_gain, 0, 10);
+  f.number("balance_gain", c.balance_gain, 0, 10);
   f.number("assist_deadband_m", c.assist_deadband_m, 0, 1);
   f.number("assist_deadband_rad", c.assist_deadband_rad, 0, 1);
   if (auto e = f.finish()) return *e;
@@ -111,12 +152,17 @@ nlohmann::json to_json(const TrackerConfig& c) {
           {"outer_rate_hz", c.outer_rate_hz}, {"assist_budget", c.assist_budget},
           {"assist_torque_arm_m", c.assist_torque_arm_m}, {"com_kp", c.com_kp},
           {"com_kd", c.com_kd},               {"rot_kp", c.rot_kp},
-          {"rot_kd", c.rot_kd},               {"assist_deadband_m", c.assist_deadband_m},
+          {"rot_kd", c.rot_kd},               {"residual_feedforward_gain", c.residual_feedforward_gain},
+          {"balance_gain", c.balance_gain},   {"assist_deadband_m", c.assist_deadband_m},
           {"assist_deadband_rad", c.assist_deadband_rad}};
 }
 
 std::unique_ptr<TrackingController> make_residual_force_tracker(const Robot& robot, const TrackerConfig& c) {
   return std::make_unique<ResidualForceTracker>(robot, c);
+}
+
+std::shared_ptr<const ControllerFactory> residual_force_tracker_factory(const TrackerConfig& c) {
+  return std::make_shared<ResidualForceTrackerFactory>(c);
 }
 
 }  // namespace han::validator

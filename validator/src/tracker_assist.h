@@ -1,5 +1,7 @@
-// The residual-force part of the tracker: a PD wrench on the whole-body CoM and the root orientation
-// toward the reference, bounded by B·m·g (force) and B·m·g·arm (torque). Internal to tracker.cpp.
+// The residual-force part of the tracker: a wrench on the whole-body CoM toward the reference — PD on the
+// CoM and on the root orientation (against the composite-inertia-averaged angular velocity), plus the
+// reference's own residual base wrench fed forward — bounded by B·m·g (force) and B·m·g·arm (torque).
+// Internal to tracker.cpp.
 #pragma once
 
 #include <array>
@@ -9,6 +11,7 @@
 #include "han/validator/controller.h"
 #include "han/validator/robot.h"
 #include "han/validator/tracker.h"
+#include "tracker_centroidal.h"
 
 namespace han::validator {
 
@@ -17,20 +20,19 @@ struct AssistWrench {
   std::array<double, 3> torque{};
 };
 
-/// Whole-body CoM position and velocity of the state in `d` (after position and velocity stages).
-void whole_body_com(const mjModel* m, const mjData* d, double com[3], double com_vel[3]);
-
 class RootAssist {
  public:
   void reset(const mjModel* m, const Robot& robot, const TrackerConfig& c, const TrackingReference& ref);
-  void update(const mjModel* m, const mjData* d, int i, AssistWrench& out) const;
+  /// The PD part alone (no residual, no bound) for the state in `d` (after mj_step1), whose centroidal
+  /// quantities are `c`, toward reference sample `i`.
+  AssistWrench pd(const mjData* d, int i, const Centroidal& c) const;
+  /// `pd` plus the reference's residual wrench fed forward, bounded by the budget.
+  void update(int i, const AssistWrench& pd, AssistWrench& out) const;
 
- private:
   const TrackingReference* ref_ = nullptr;
   TrackerConfig c_;
-  int root_qadr_ = 0, root_dadr_ = 0;
-  double mass_ = 0;
-  std::array<double, 9> inertia_{};  ///< whole-body inertia about the CoM at the first frame (world)
+  int root_qadr_ = 0;
+  double weight_ = 0;  ///< m·g
 };
 
 }  // namespace han::validator

@@ -19,19 +19,21 @@ ByteView view_of(const std::string& s) { return {reinterpret_cast<const std::uin
 }  // namespace
 
 ValidatorIdParts make_validator_id(const std::string& robot_name, const Bytes& model_bytes,
-                                   const nlohmann::json& params) {
+                                   const Bytes& profile_bytes, const nlohmann::json& params) {
   ValidatorIdParts p;
   p.validator_version = kValidatorVersion;
   p.mujoco_version = mj_versionString();
   p.robot_name = robot_name;
   p.model_hash = keccak256(ByteView(model_bytes.data(), model_bytes.size()));
+  p.profile_hash = keccak256(ByteView(profile_bytes.data(), profile_bytes.size()));
   p.params_json = params.dump();  // nlohmann objects are key-sorted: canonical for our plain data
   Bytes pre;
-  const std::string tag = "HNVALIDATOR1";
+  const std::string tag = "HNVALIDATOR2";
   append(pre, view_of(tag));
   append_part(pre, view_of(p.validator_version));
   append_part(pre, view_of(p.mujoco_version));
   append_part(pre, ByteView(model_bytes.data(), model_bytes.size()));
+  append_part(pre, ByteView(profile_bytes.data(), profile_bytes.size()));
   append_part(pre, view_of(p.params_json));
   p.id = keccak256(ByteView(pre.data(), pre.size()));
   return p;
@@ -43,6 +45,7 @@ nlohmann::json to_json(const ValidatorIdParts& p) {
           {"mujocoVersion", p.mujoco_version},
           {"robot", p.robot_name},
           {"modelKeccak", p.model_hash.hex()},
+          {"profileKeccak", p.profile_hash.hex()},
           {"params", nlohmann::json::parse(p.params_json)}};
 }
 

@@ -13,9 +13,12 @@
 
 namespace han::validator {
 
+struct Robot;
+
 /// The reference at the control rate, in the gate model's coordinates: one row per control sample of
 /// qpos (nq), qvel (nv), qacc (nv); optional contact-consistent feedforward joint torques (nu, actuator
-/// order) and the four reference contact flags. Built by the gate from a checked Motion.
+/// order), the base wrench the reference's contacts cannot explain, and the four reference contact flags.
+/// Built by the gate from a checked Motion.
 struct TrackingReference {
   double dt = 0.002;  ///< seconds between samples (= the model timestep)
   int nq = 0, nv = 0, nu = 0;
@@ -23,6 +26,10 @@ struct TrackingReference {
   std::vector<double> feedforward;                     ///< samples×nu, or empty
   std::vector<std::array<std::uint8_t, 4>> contacts;   ///< per sample, or empty
   std::vector<double> com, com_vel;                    ///< samples×3: whole-body CoM and its velocity
+  std::vector<double> ang_vel;                         ///< samples×3: composite-inertia-averaged ω (world)
+  /// samples×6: the residual base wrench of the reference's contact-consistent inverse dynamics, as a
+  /// world force at the whole-body CoM (N) and a world torque (N·m); empty when not computed.
+  std::vector<double> residual;
 
   int samples() const { return nq == 0 ? 0 : static_cast<int>(qpos.size() / static_cast<std::size_t>(nq)); }
   const double* qpos_at(int i) const { return qpos.data() + static_cast<std::ptrdiff_t>(i) * nq; }
@@ -33,17 +40,26 @@ struct TrackingReference {
   }
   const double* com_at(int i) const { return com.data() + static_cast<std::ptrdiff_t>(i) * 3; }
   const double* com_vel_at(int i) const { return com_vel.data() + static_cast<std::ptrdiff_t>(i) * 3; }
+  const double* ang_vel_at(int i) const { return ang_vel.data() + static_cast<std::ptrdiff_t>(i) * 3; }
+  const double* residual_at(int i) const {
+    return residual.empty() ? nullptr : residual.data() + static_cast<std::ptrdiff_t>(i) * 6;
+  }
 };
 
-/// What a controller commands for one physics step.
+/// What a controller commands for one physics step. The joint receives torque[a] − joint_damping[a]·q̇
+/// with q̇ the velocity at the end of the step (MuJoCo integrates the damping implicitly, which keeps stiff
+/// gains stable at the control rate); that received torque is what the robot's torque limit bounds and
+/// what stage 2 reports against it. The simulation does not clamp the command.
 struct ControlOutput {
-  std::vector<double> torque;              ///< nu actuator torques, already inside the robot's limits
+  std::vector<double> torque;              ///< nu actuator commands (N·m)
+  std::vector<double> joint_damping;       ///< nu, N·m·s/rad on each actuator's dof this step; empty = none
   std::array<double, 3> assist_force{};    ///< world-frame force on the whole-body CoM (N); zero = none
   std::array<double, 3> assist_torque{};   ///< world-frame torque (N·m)
 };
 
 /// A tracking controller. One instance per gate run (it may keep state); `reset` before the first step.
 /// Implementations must be deterministic: same model, reference and states → same outputs, bit for bit.
+/// They must not throw (the gate runs them inside its MuJoCo guard, which only catches MuJoCo errors).
 class TrackingController {
  public:
   virtual ~TrackingController() = default;
@@ -55,6 +71,16 @@ class TrackingController {
   /// Stable name and parameters (part of the validatorId).
   virtual std::string name() const = 0;
   virtual nlohmann::json params() const = 0;
+};
+
+/// Makes one controller per gate run for the gate's robot and an assist budget B (fraction of m·g; 0 =
+/// pure physics). The gate hashes name() and params() of the controllers it makes into the validatorId,
+/// so they must describe everything that decides the controller's output. Shared by all runs: `make` is
+/// called from many threads at once.
+class ControllerFactory {
+ public:
+  virtual ~ControllerFactory() = default;
+  virtual std::unique_ptr<TrackingController> make(const Robot& robot, double assist_budget) const = 0;
 };
 
 }  // namespace han::validator

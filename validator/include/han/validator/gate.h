@@ -1,6 +1,7 @@
-// The physics gate (SPEC §5): stage 1 on the reference, stage 2 under the built-in tracker, bands.
-// Constructed once per (robot, config); `run` may be called from many threads at once and gives
-// bit-identical results for the same motion whatever the thread or the run.
+// The physics gate (SPEC §5): stage 1 on the reference, stage 2 under a tracking controller (the built-in
+// residual-force tracker unless another factory is given), bands. Constructed once per (robot, config,
+// controller); `run` may be called from many threads at once, gives bit-identical results for the same
+// motion whatever the thread or the run, and never throws.
 #pragma once
 
 #include <memory>
@@ -40,7 +41,8 @@ nlohmann::json to_json(const GateConfig& c);
 std::string default_gate_config_path();
 
 struct GateOptions {
-  std::optional<double> assist_budget;  ///< overrides tracker.assist_budget (0 = pure physics)
+  /// Overrides tracker.assist_budget (0 = pure physics); finite, 0 ≤ B ≤ 10, else `assist_budget_invalid`.
+  std::optional<double> assist_budget;
   bool keep_series = true;              ///< keep the per-frame series (for --report)
 };
 
@@ -81,22 +83,34 @@ nlohmann::json metrics_json(const GateResult& r);
 
 class Gate {
  public:
-  /// Copies the robot (its model is shared, read-only) and checks the config against it.
-  static Result<Gate> create(Robot robot, GateConfig config);
+  /// Copies the robot and makes the gate's own model of it (timestep 1/tracker.pd_rate_hz, actuator
+  /// ctrl/force limits off: the controller keeps the torque each joint receives within its limit and
+  /// stage 2 reports any excess). `controller` makes the controller of each run; empty = the built-in
+  /// tracker with config.tracker. The validatorId of the default budget is computed here, once.
+  static Result<Gate> create(Robot robot, GateConfig config,
+                             std::shared_ptr<const ControllerFactory> controller = nullptr);
 
   /// Runs both stages and the bands. Errors only for inputs the gate cannot run (joint count mismatch,
-  /// a MuJoCo error); a motion that fails is an ordinary GateResult.
+  /// an invalid assist budget, a MuJoCo error); a motion that fails is an ordinary GateResult.
   Result<GateResult> run(const Motion& motion, const GateOptions& options = {}) const;
 
   const Robot& robot() const { return robot_; }
   const GateConfig& config() const { return config_; }
-  /// validatorId parts for `assist_budget` (the default budget when empty).
+  /// validatorId parts for `assist_budget` (the default budget's, computed at create, when empty or
+  /// equal to it). Hashes the controller's name and params, the fall criterion, bands, stage-1
+  /// thresholds, the timestep, and the robot's MJCF and profile bytes.
   ValidatorIdParts validator_id(std::optional<double> assist_budget = std::nullopt) const;
 
  private:
-  Gate(Robot robot, GateConfig config) : robot_(std::move(robot)), config_(std::move(config)) {}
+  Gate(Robot robot, GateConfig config, std::shared_ptr<const ControllerFactory> controller)
+      : robot_(std::move(robot)), config_(std::move(config)), controller_(std::move(controller)) {}
+  ValidatorIdParts compute_validator_id(double assist_budget) const;
+  Result<GateResult> run_unguarded(const Motion& motion, const GateOptions& options) const;
+
   Robot robot_;
   GateConfig config_;
+  std::shared_ptr<const ControllerFactory> controller_;
+  ValidatorIdParts default_id_;
 };
 
 }  // namespace han::validator

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <mujoco/mujoco.h>
@@ -29,6 +30,21 @@ void install_mujoco_handlers();
 struct MujocoError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// The one way the validator calls MuJoCo where it can fail: runs `f` (returning a Result) and turns a
+/// MuJoCo error — or any other exception, e.g. bad_alloc from a model copy — into
+/// Error{code, message, field}, so that nothing throws out of the library.
+template <class F>
+auto guarded_mujoco(const std::string& code, const std::string& field, F&& f) -> decltype(f()) {
+  install_mujoco_handlers();
+  try {
+    return f();
+  } catch (const std::exception& e) {
+    return make_error(code, e.what(), field);
+  } catch (...) {
+    return make_error(code, "unknown error", field);
+  }
+}
 
 /// Loads an MJCF file. Fails with `model_load_failed` and MuJoCo's message.
 Result<ModelPtr> load_mjcf(const std::string& path);

@@ -43,6 +43,7 @@ struct Robot {
   RobotProfile profile;
   ModelPtr model;
   Bytes model_bytes;                 ///< the MJCF file's bytes (part of validatorId)
+  Bytes profile_bytes;               ///< the profile file's bytes (part of validatorId); empty if bound in memory
   std::vector<int> joint_qpos_adr;   ///< qpos address per profile joint
   std::vector<int> joint_dof_adr;    ///< qvel/dof address per profile joint
   std::vector<int> actuator_ids;     ///< actuator driving each profile joint

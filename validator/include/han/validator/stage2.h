@@ -33,7 +33,7 @@ struct Stage2Frame {
   std::array<std::uint8_t, 2> sim_contact{};   ///< left, right foot touching the floor in simulation
   double assist_force_g = 0;   ///< ‖assist force‖ / (m·g) at this frame
   double assist_torque_g = 0;  ///< ‖assist torque‖ / (m·g·arm)
-  double max_torque_ratio = 0; ///< max over joints of |τ| / limit
+  double max_torque_ratio = 0; ///< max over joints of |τ| / limit, τ the torque the joint received
 };
 
 struct Stage2Result {
@@ -46,17 +46,23 @@ struct Stage2Result {
   double e_vel_mm = 0;              ///< mm/frame
   double e_acc_mm = 0;              ///< mm/frame²
   double sim_foot_skate_cm_s = 0;   ///< simulated feet, during reference static contact
-  std::vector<double> peak_torque_ratio;  ///< per profile joint
+  std::vector<double> peak_torque_ratio;  ///< per profile joint: max |received torque| / limit
+  /// Received torque over the limit, per step the worst joint's max(0, |τ|/limit − 1): its max, its mean
+  /// over steps, and the fraction of steps where it exceeds 5 %.
+  double torque_excess_worst = 0, torque_excess_mean = 0, torque_excess_steps_over_5pct = 0;
   double assist_g_mean = 0, assist_g_peak = 0;  ///< fraction of m·g, over simulated steps
   double sim_seconds = 0;
   std::vector<Stage2Frame> frames;
-  std::vector<std::vector<double>> frame_torques;  ///< per frame, per profile joint (N·m)
+  std::vector<std::vector<double>> frame_torques;  ///< per frame, per profile joint: received torque (N·m)
 };
 
 /// Simulates from the reference's first state (positions and velocities) at the model timestep
 /// (= ref.dt), stopping at the fall criterion or at the reference's end. `fps` is the evaluation rate
-/// of the metrics (the motion's frame rate). Numerical instability (d->warning) is a failure, not an
-/// error; a MuJoCo error becomes Error{"simulation_failed"}.
+/// of the metrics (the motion's frame rate). The run works on its own copy of `m` (the controller's
+/// joint damping is set on it each step); actuator commands are applied as given, so `m` should have
+/// ctrllimited/forcelimited off for the limit to bind the received torque (the gate's model has).
+/// Numerical instability (d->warning) is a failure, not an error; a MuJoCo error becomes
+/// Error{"simulation_failed"}.
 Result<Stage2Result> run_stage2(const Robot& robot, const mjModel* m, const TrackingReference& ref,
                                 TrackingController& controller, const FallCriterion& fall, double fps);
 
