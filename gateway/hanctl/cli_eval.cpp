@@ -2,6 +2,8 @@
 // table, the confusion matrix and the reasons by code (the tables in docs/validator.md). The logic is
 // validator/eval.h; this file reads the options and prints.
 // Exit 0 whenever the evaluation ran, whatever the verdicts; 1 for unreadable input; 2 for bad options.
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -33,6 +35,8 @@ struct EvalOptions {
   int max_windows = 0;
   bool fakes = false;
   bool rows = false;
+  bool distributions = false;
+  bool stage1_only = false;
   std::string robot = "unitree_g1";
   std::string robots_dir = HAN_ROBOTS_DIR;
   std::string config = hv::default_gate_config_path();
@@ -70,6 +74,29 @@ hv::EvalLoadOptions load_options(const EvalOptions& o) {
   return lo;
 }
 
+// --stage1-only: stage 1's check values and residuals of every case, no simulation (for calibrating the
+// thresholds on large sets quickly); only the distributions are printed.
+void print_stage1_distributions(const hv::Gate& gate, const std::vector<hv::EvalCase>& cases) {
+  std::vector<hv::EvalRow> rows;
+  for (const hv::EvalCase& c : cases) {
+    hv::EvalRow r;
+    r.name = c.name;
+    r.kind = c.kind;
+    r.feasible = c.feasible;
+    auto s1 = c.input_error ? han::Result<hv::Stage1Result>(*c.input_error)
+                            : hv::run_stage1(gate.robot(), c.motion, gate.config().stage1);
+    if (s1) {
+      r.ran = true;
+      r.checks = s1->checks;
+      r.residual_g_mean = s1->residual_g_mean;
+      r.residual_g_window_peak = s1->residual_g_window_peak;
+    }
+    rows.push_back(std::move(r));
+    draw_progress(rows.size(), cases.size(), 0);
+  }
+  std::cout << hv::format_check_distributions(rows);
+}
+
 void run_eval_command(const EvalOptions& o) {
   if (!(o.fps >= 10 && o.fps <= 240)) throw ExitError{2, "--fps must be in [10, 240]"};
   if (o.assist && !(*o.assist >= 0 && *o.assist <= 10)) throw ExitError{2, "--assist must be in [0, 10]"};
@@ -83,6 +110,7 @@ void run_eval_command(const EvalOptions& o) {
   auto cases = hv::load_eval_cases(o.dir, *robot, load_options(o));
   if (!cases) throw ExitError{1, describe(cases.error())};
 
+  if (o.stage1_only) return print_stage1_distributions(*gate, *cases);
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   hv::EvalRunOptions ro;
@@ -95,8 +123,13 @@ void run_eval_command(const EvalOptions& o) {
   double sim_s = 0;
   for (const auto& r : rows) sim_s += r.tracked_s;
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::fprintf(stderr, "%zu cases, %.1f s simulated in %.2f s wall on %d jobs: %.2f cases/s\n", rows.size(), sim_s,
-               wall, jobs, wall > 0 ? static_cast<double>(rows.size()) / wall : 0.0);
+  // CPU time beside wall time: on a shared machine the wall time says little about the scaling.
+  rusage use{};
+  getrusage(RUSAGE_SELF, &use);
+  const double cpu = static_cast<double>(use.ru_utime.tv_sec + use.ru_stime.tv_sec) +
+                     1e-6 * static_cast<double>(use.ru_utime.tv_usec + use.ru_stime.tv_usec);
+  std::fprintf(stderr, "%zu cases, %.1f s simulated in %.2f s wall (%.2f s CPU) on %d jobs: %.2f cases/s\n",
+               rows.size(), sim_s, wall, cpu, jobs, wall > 0 ? static_cast<double>(rows.size()) / wall : 0.0);
 
   if (!o.csv.empty()) {
     std::ofstream f(o.csv, std::ios::binary | std::ios::trunc);
@@ -109,6 +142,7 @@ void run_eval_command(const EvalOptions& o) {
   }
   if (o.rows) std::cout << hv::format_eval_rows(rows) << "\n";
   std::cout << hv::format_eval_tables(summary);
+  if (o.distributions) std::cout << "\n" << hv::format_check_distributions(rows);
 }
 
 }  // namespace
@@ -128,6 +162,9 @@ void register_eval_commands(CLI::App& app) {
       ->check(CLI::Range(0, 100000));
   cmd->add_flag("--fakes", o->fakes, "Also evaluate every fake (hanctl fake kinds) made from each clip or window");
   cmd->add_flag("--rows", o->rows, "Also print one line per case");
+  cmd->add_flag("--distributions", o->distributions,
+                "Also print the stage-1 check values: feasible percentiles, each fake kind's median");
+  cmd->add_flag("--stage1-only", o->stage1_only, "Run stage 1 alone and print only those distributions (fast)");
   cmd->add_option("--robot", o->robot, "Robot profile under the robots folder (default unitree_g1)");
   cmd->add_option("--robots-dir", o->robots_dir, "Robots folder (default: the project's robots/)");
   cmd->add_option("--config", o->config, "Gate config (default: the project's config/gate.json)");

@@ -20,3 +20,7 @@ add_dependencies(test_gate_cli hanctl)
 han_add_gtest(test_eval SOURCES test_eval.cpp LIBS han::validator LABELS fast)
 target_compile_definitions(test_eval PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(test_eval hanctl)
+# Stage 1's smoothing fit is internal (validator/src): this test reads its header directly.
+han_add_gtest(test_stage1_fit SOURCES test_stage1_fit.cpp LIBS han::validator LABELS fast)
+target_include_directories(test_stage1_fit PRIVATE ${CMAKE_SOURCE_DIR}/validator/src)
+han_add_gtest(test_real_motion SOURCES test_real_motion.cpp LIBS han::validator LABELS slow TIMEOUT 600)

@@ -57,13 +57,13 @@ TEST(Bands, RejectRules) {
   in.residual_g_mean = c.reject_max_residual_mean_g + 0.01;
   EXPECT_EQ(assign_band(in, c).band, 0);
   in.residual_g_mean = 0;
-  in.residual_g_peak = c.reject_max_residual_peak_g + 0.01;
+  in.residual_g_window_peak = c.reject_max_residual_window_g + 0.01;
   EXPECT_EQ(assign_band(in, c).band, 0);
-  in.residual_g_peak = std::numeric_limits<double>::quiet_NaN();  // a NaN metric must never pass
+  in.residual_g_window_peak = std::numeric_limits<double>::quiet_NaN();  // a NaN metric must never pass
   const BandVerdict nan = assign_band(in, c);
   EXPECT_EQ(nan.band, 0);
   ASSERT_FALSE(nan.reasons.empty());
-  EXPECT_EQ(nan.reasons[0].code, "residual_g_peak");
+  EXPECT_EQ(nan.reasons[0].code, "residual_g_window_peak");
 }
 
 TEST(Bands, OptionalAssistLimitForAandB) {
@@ -109,7 +109,8 @@ TEST(ValidatorId, ChangesWithEveryPart) {
   for (double Stage1Config::*field :
        {&Stage1Config::joint_limit_tolerance_rad, &Stage1Config::contact_flag_max_height_m,
         &Stage1Config::static_contact_margin_s, &Stage1Config::body_support_height_m,
-        &Stage1Config::acc_smoothing_s, &Stage1Config::residual_window_s}) {
+        &Stage1Config::smoothing_cutoff_hz, &Stage1Config::min_violation_s,
+        &Stage1Config::max_root_jump_m, &Stage1Config::residual_window_s}) {
     c = default_config();
     c.stage1.*field += 0.01;
     EXPECT_NE(base.id, Gate::create(g1(), c).value().validator_id().id);
@@ -210,8 +211,9 @@ TEST(Gate, TeleportFailsInTheWorldFrame) {
   GateConfig c = default_config();
   c.stage1.max_root_speed_m_s = 1e3;
   c.stage1.max_root_acc_m_s2 = 1e5;
+  c.stage1.max_root_jump_m = 1e3;
   c.bands.reject_max_residual_mean_g = 100;
-  c.bands.reject_max_residual_peak_g = 100;
+  c.bands.reject_max_residual_window_g = 100;
   const Gate gate = Gate::create(g1(), c).value();
   auto r = gate.run(make_teleport(feasible("stand", 4.0), 2.0, {0.6, 0.0, 0.0}));
   ASSERT_TRUE(r.ok());
@@ -222,12 +224,22 @@ TEST(Gate, TeleportFailsInTheWorldFrame) {
 
 TEST(Gate, FloatingRootFailsEvenAtTheDefaultBudget) {
   GateConfig c = default_config();
-  c.bands.reject_max_residual_peak_g = 100;
+  c.bands.reject_max_residual_window_g = 100;
   const Gate gate = Gate::create(g1(), c).value();
   auto r = gate.run(make_floating(feasible("stand", 5.0), 2.0, 1.0, 0.3));
   ASSERT_TRUE(r.ok());
   EXPECT_FALSE(r->survived);
   EXPECT_EQ(r->fall_reason, "fall_height");
+}
+
+TEST(Gate, AHugeOffsetIsRejectedNotPassedAsNull) {
+  // Finite input whose stage-1 numbers overflow: a NaN metric must reject, with a reason.
+  Motion m = feasible("stand", 2.0);
+  for (auto& f : m.frames) f.root_pos[0] += 1e300;
+  auto r = default_gate().run(m);
+  ASSERT_TRUE(r.ok()) << r.error().code;
+  EXPECT_EQ(r->band, 0);
+  EXPECT_FALSE(r->reasons.empty());
 }
 
 TEST(Gate, RefusesAMotionForAnotherRobot) {

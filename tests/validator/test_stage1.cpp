@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "han/validator/contact_dynamics.h"
+#include "han/validator/gate.h"
 #include "han/validator/motion_io.h"
 #include "han/validator/stage1.h"
 #include "han/validator/zoo.h"
@@ -133,13 +134,36 @@ TEST_F(Stage1, ContactFlagsOverrideInference) {
   EXPECT_DOUBLE_EQ(b.foot_skate_cm_s, 0.0);
 }
 
-TEST_F(Stage1, TeleportIsARootSpeedAndAccelerationViolation) {
-  const Motion m = standing(2.0, [](MotionFrame& f, double t) { if (t >= 1.0 - 1e-9) f.root_pos[0] += 0.5; });
-  const Stage1Result r = run(m);
-  EXPECT_FALSE(r.kinematic_ok);
-  EXPECT_TRUE(has(r, "root_speed", 30)) << all(r);
-  EXPECT_TRUE(has(r, "root_acc")) << all(r);
-  EXPECT_NE(r.reasons.front().find("frame 29"), std::string::npos) << all(r);  // root_acc at the frame before
+TEST_F(Stage1, TeleportIsARootDiscontinuity) {
+  // 0.5 m in one frame: the smoothing fit cannot follow the step, the raw frames stand far from it.
+  // With the shipped thresholds (config/gate.json), which were set from real captures and fakes.
+  const Stage1Config shipped = load_gate_config(HAN_SOURCE_DIR "/config/gate.json").value().stage1;
+  for (double fps : {30.0, 60.0}) {
+    const Motion m = standing(2.0, [](MotionFrame& f, double t) { if (t >= 1.0 - 1e-9) f.root_pos[0] += 0.5; }, fps);
+    const Stage1Result r = run(m, shipped);
+    EXPECT_FALSE(r.kinematic_ok);
+    ASSERT_TRUE(has(r, "root_jump")) << all(r);
+    for (const auto& v : r.violations)
+      if (v.code == "root_jump") {
+        EXPECT_NEAR(v.frame, fps, 0.1 * fps) << all(r);
+      }
+  }
+  // Capture jitter of a few mm is not a jump.
+  const Motion jitter = standing(2.0, [](MotionFrame& f, double t) { f.root_pos[0] += std::lround(t * 30) % 2 ? 0.01 : -0.01; });
+  EXPECT_FALSE(has(run(jitter, shipped), "root_jump")) << all(run(jitter, shipped));
+}
+
+TEST_F(Stage1, APeakMustPersistToBreakARule) {
+  // One frame of a joint 0.2 rad off (a retargeting glitch) is 36 rad/s by raw differences at 30 fps;
+  // the fit and the persistence rule read it as noise. Held 0.3 s beyond the range, it is a violation.
+  const Motion glitch = standing(2.0, [](MotionFrame& f, double t) { if (std::abs(t - 1.0) < 1e-6) f.joints[0] += 0.2; });
+  const Stage1Result g = run(glitch);
+  EXPECT_TRUE(g.kinematic_ok) << all(g);
+  ASSERT_FALSE(g.checks.empty());
+  bool recorded = false;
+  for (const Reason& c : g.checks)
+    if (c.code == "joint_speed") recorded = c.value > 0 && c.value < c.limit && c.limit == 30.0;
+  EXPECT_TRUE(recorded) << "every check reports its worst value and limit, violated or not";
 }
 
 TEST_F(Stage1, JointLimitViolationNamesJointAndFrame) {
@@ -272,16 +296,20 @@ TEST_F(Stage1, TimeWarpedMotionNeedsMoreThanTheMotorsGive) {
   EXPECT_GT(fast.residual_g_window_peak, slow.residual_g_window_peak);
 }
 
-TEST_F(Stage1, AccelerationSmoothingAveragesJitterAway) {
-  // Alternating ±6 mm root jitter at 30 fps: ±2.2 g, the downward half of which no contact can pull.
+TEST_F(Stage1, TheSmoothingFitReadsForcesNotJitter) {
+  // Alternating ±6 mm root jitter at 30 fps: ±2.2 g by raw differences, the downward half of which no
+  // contact can pull; the dynamics on the 8 Hz fit see almost none of it.
   const Motion m = standing(2.0, [](MotionFrame& f, double t) {
     f.root_pos[2] += (static_cast<int>(std::lround(t * 30)) % 2 ? 0.006 : -0.006);
   });
-  Stage1Config smooth;
-  smooth.acc_smoothing_s = 0.1;  // 3 samples at 30 fps
-  const Stage1Result raw = run(m), avg = run(m, smooth);
+  Stage1Config raw_config;
+  raw_config.smoothing_cutoff_hz = 0;  // central differences of the raw frames
+  const Stage1Result raw = run(m, raw_config), fit = run(m);
   EXPECT_GT(raw.residual_g_mean, 0.3);
-  EXPECT_LT(avg.residual_g_mean, 0.5 * raw.residual_g_mean);
+  EXPECT_LT(fit.residual_g_mean, 0.1 * raw.residual_g_mean);
+  EXPECT_TRUE(fit.kinematic_ok) << all(fit);
+  EXPECT_GT(fit.smoothing_cutoff_hz, 5.0);
+  EXPECT_LE(fit.smoothing_cutoff_hz, 8.0);
 }
 
 TEST_F(Stage1, WrongJointCountIsAnError) {

@@ -13,8 +13,8 @@ std::vector<Reason> reject_reasons(const BandInput& in, const BandConfig& c) {
     r.push_back({"foot_skate_cm_s", in.foot_skate_cm_s, c.reject_max_skate_cm_s, ""});
   if (exceeds(in.residual_g_mean, c.reject_max_residual_mean_g))
     r.push_back({"residual_g_mean", in.residual_g_mean, c.reject_max_residual_mean_g, ""});
-  if (exceeds(in.residual_g_peak, c.reject_max_residual_peak_g))
-    r.push_back({"residual_g_peak", in.residual_g_peak, c.reject_max_residual_peak_g, ""});
+  if (exceeds(in.residual_g_window_peak, c.reject_max_residual_window_g))
+    r.push_back({"residual_g_window_peak", in.residual_g_window_peak, c.reject_max_residual_window_g, ""});
   return r;
 }
 
@@ -62,7 +62,7 @@ Result<BandConfig> band_config_from_json(const nlohmann::json& j, const std::str
   f.number("reject_min_tracked_s", c.reject_min_tracked_s, 0, 1e4);
   f.number("reject_max_skate_cm_s", c.reject_max_skate_cm_s, 0, 1e4);
   f.number("reject_max_residual_mean_g", c.reject_max_residual_mean_g, 0, 100);
-  f.number("reject_max_residual_peak_g", c.reject_max_residual_peak_g, 0, 100);
+  f.number("reject_max_residual_window_g", c.reject_max_residual_window_g, 0, 100);
   f.number("reduced_max_tracked_s", c.reduced_max_tracked_s, 0, 1e4);
   f.number("b_max_mpjpe_mm", c.b_max_mpjpe_mm, 0, 1e5);
   f.number("b_max_skate_cm_s", c.b_max_skate_cm_s, 0, 1e4);
@@ -95,7 +95,7 @@ nlohmann::json to_json(const BandConfig& c) {
   return {{"reject_min_tracked_s", c.reject_min_tracked_s},
           {"reject_max_skate_cm_s", c.reject_max_skate_cm_s},
           {"reject_max_residual_mean_g", c.reject_max_residual_mean_g},
-          {"reject_max_residual_peak_g", c.reject_max_residual_peak_g},
+          {"reject_max_residual_window_g", c.reject_max_residual_window_g},
           {"reduced_max_tracked_s", c.reduced_max_tracked_s},
           {"b_max_mpjpe_mm", c.b_max_mpjpe_mm},
           {"b_max_skate_cm_s", c.b_max_skate_cm_s},

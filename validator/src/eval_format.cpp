@@ -1,4 +1,5 @@
 // `hanctl eval` output: the tables for people, the per-case CSV, the JSON.
+#include <algorithm>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -87,14 +88,26 @@ std::string format_eval_rows(const std::vector<EvalRow>& rows) {
 
 std::string eval_rows_csv(const std::vector<EvalRow>& rows) {
   std::ostringstream o;
+  std::set<std::string> codes;
+  for (const EvalRow& r : rows)
+    for (const Reason& c : r.checks) codes.insert(c.code);
   o << "name,clip,kind,label,start_s,ran,error,survived,band,band_name,tracked_s,duration_s,mpjpe_mm,"
-       "foot_skate_cm_s,residual_g_mean,residual_g_peak,assist_g_mean,assist_g_peak,wall_s,reasons\n";
+       "foot_skate_cm_s,residual_g_mean,residual_g_peak,residual_g_window_peak,assist_g_mean,assist_g_peak,wall_s,"
+       "reasons";
+  for (const auto& c : codes) o << ",s1_" << c;
+  o << '\n';
   for (const EvalRow& r : rows) {
     o << csv_field(r.name) << ',' << csv_field(r.clip) << ',' << r.kind << ',' << (r.feasible ? "feasible" : "infeasible")
       << ',' << r.start_s << ',' << (r.ran ? 1 : 0) << ',' << r.error_code << ',' << (r.survived ? 1 : 0) << ','
       << r.band << ',' << r.band_name << ',' << r.tracked_s << ',' << r.duration_s << ',' << r.mpjpe_mm << ','
-      << r.foot_skate_cm_s << ',' << r.residual_g_mean << ',' << r.residual_g_peak << ',' << r.assist_g_mean << ','
-      << r.assist_g_peak << ',' << r.wall_s << ',' << csv_field(reason_codes(r)) << '\n';
+      << r.foot_skate_cm_s << ',' << r.residual_g_mean << ',' << r.residual_g_peak << ',' << r.residual_g_window_peak
+      << ',' << r.assist_g_mean << ',' << r.assist_g_peak << ',' << r.wall_s << ',' << csv_field(reason_codes(r));
+    for (const auto& code : codes) {
+      const auto it = std::find_if(r.checks.begin(), r.checks.end(), [&](const Reason& c) { return c.code == code; });
+      o << ',';
+      if (it != r.checks.end()) o << it->value;
+    }
+    o << '\n';
   }
   return o.str();
 }
@@ -108,6 +121,7 @@ nlohmann::json eval_json(const std::vector<EvalRow>& rows, const EvalSummary& s)
                   {"band_name", r.band_name}, {"tracked_s", r.tracked_s}, {"duration_s", r.duration_s},
                   {"mpjpe_mm", r.mpjpe_mm}, {"foot_skate_cm_s", r.foot_skate_cm_s},
                   {"residual_g_mean", r.residual_g_mean}, {"residual_g_peak", r.residual_g_peak},
+                  {"residual_g_window_peak", r.residual_g_window_peak}, {"stage1_checks", r.checks},
                   {"assist_g_mean", r.assist_g_mean}, {"assist_g_peak", r.assist_g_peak},
                   {"accepted", r.accepted()}, {"reasons", r.reasons}, {"wall_s", r.wall_s}});
   nlohmann::json kinds = nlohmann::json::object(), clips = nlohmann::json::object();

@@ -47,6 +47,8 @@ EvalRow evaluate(const Gate& gate, const EvalCase& c, const GateOptions& go) {
   r.foot_skate_cm_s = g->foot_skate_cm_s;
   r.residual_g_mean = g->residual_g_mean;
   r.residual_g_peak = g->residual_g_peak;
+  r.residual_g_window_peak = g->residual_g_window_peak;
+  r.checks = g->stage1.checks;
   r.assist_g_mean = g->assist_g_mean;
   r.assist_g_peak = g->assist_g_peak;
   r.reasons = g->reasons;

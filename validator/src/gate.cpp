@@ -33,6 +33,8 @@ bool valid_budget(double b) { return std::isfinite(b) && b >= 0 && b <= 10; }
 Stage1Summary summarize(const Stage1Result& s1) {
   Stage1Summary s;
   for (const auto& v : s1.violations) s.kinematic_violations.push_back(v.as_reason());
+  s.checks = s1.checks;
+  s.smoothing_cutoff_hz = s1.smoothing_cutoff_hz;
   s.residual_g_mean = s1.residual_g_mean;
   s.residual_g_peak = s1.residual_g_peak;
   s.foot_skate_cm_s = s1.foot_skate_cm_s;
@@ -71,7 +73,7 @@ void apply_bands(const BandConfig& bc, GateResult& r) {
   in.foot_skate_cm_s = r.foot_skate_cm_s;
   in.kinematic_violations = r.stage1.kinematic_violations;
   in.residual_g_mean = r.residual_g_mean;
-  in.residual_g_peak = r.residual_g_peak;
+  in.residual_g_window_peak = r.residual_g_window_peak;
   in.assist_g_mean = r.assist_g_mean;
   BandVerdict v = assign_band(in, bc);
   r.band = v.band;
@@ -144,6 +146,7 @@ Result<GateResult> Gate::run_unguarded(const Motion& motion, const GateOptions& 
   r.stage1 = summarize(*s1);
   r.residual_g_mean = s1->residual_g_mean;
   r.residual_g_peak = s1->residual_g_peak;
+  r.residual_g_window_peak = s1->residual_g_window_peak;
   r.foot_skate_cm_s = s1->foot_skate_cm_s;
   r.assist_budget = budget;
   r.stage2 = std::move(*s2);
@@ -173,6 +176,7 @@ nlohmann::json metrics_json(const GateResult& r) {
           {"sim_foot_skate_cm_s", r.sim_foot_skate_cm_s},
           {"residual_g_mean", r.residual_g_mean},
           {"residual_g_peak", r.residual_g_peak},
+          {"residual_g_window_peak", r.residual_g_window_peak},
           {"assist_budget_g", r.assist_budget},
           {"assist_g_mean", r.assist_g_mean},
           {"assist_g_peak", r.assist_g_peak},
@@ -182,6 +186,7 @@ nlohmann::json metrics_json(const GateResult& r) {
           {"reasons", r.reasons},
           {"fall_reason", r.fall_reason},
           {"kinematic_violations", r.stage1.kinematic_violations},
+          {"stage1_checks", r.stage1.checks},
           {"peak_torque_ratio_stage1", r.stage1.peak_torque_ratio},
           {"peak_torque_ratio_sim", r.stage2.peak_torque_ratio},
           {"torque_excess_worst", r.stage2.torque_excess_worst},

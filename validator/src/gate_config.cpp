@@ -12,6 +12,9 @@ namespace {
 // The stage-1 thresholds the gate lets config change (stage1.h documents each).
 std::optional<Error> read_stage1(const nlohmann::json& j, Stage1Config& c) {
   JsonFields f(j, "stage1");
+  f.number("smoothing_cutoff_hz", c.smoothing_cutoff_hz, 0, 1000);
+  f.number("min_violation_s", c.min_violation_s, 0, 10);
+  f.number("max_root_jump_m", c.max_root_jump_m, 0, 100);
   f.number("joint_limit_tolerance_rad", c.joint_limit_tolerance_rad, 0, 10);
   f.number("max_joint_speed_rad_s", c.max_joint_speed_rad_s, 0, 1e4);
   f.number("max_joint_acc_rad_s2", c.max_joint_acc_rad_s2, 0, 1e6);
@@ -27,7 +30,6 @@ std::optional<Error> read_stage1(const nlohmann::json& j, Stage1Config& c) {
   f.number("contact_flag_max_height_m", c.contact_flag_max_height_m, 0, 1);
   f.number("static_contact_margin_s", c.static_contact_margin_s, 0, 10);
   f.number("body_support_height_m", c.body_support_height_m, 0, 1);
-  f.number("acc_smoothing_s", c.acc_smoothing_s, 0, 10);
   f.number("residual_window_s", c.residual_window_s, 0.01, 100);
   f.number("friction", c.dynamics.friction, 0, 10);
   f.integer("pyramid_edges", c.dynamics.pyramid_edges, 3, 64);
@@ -46,7 +48,10 @@ Result<Stage1Config> stage1_config_from_json(const nlohmann::json& j) {
 }
 
 nlohmann::json to_json(const Stage1Config& c) {
-  return {{"joint_limit_tolerance_rad", c.joint_limit_tolerance_rad},
+  return {{"smoothing_cutoff_hz", c.smoothing_cutoff_hz},
+          {"min_violation_s", c.min_violation_s},
+          {"max_root_jump_m", c.max_root_jump_m},
+          {"joint_limit_tolerance_rad", c.joint_limit_tolerance_rad},
           {"max_joint_speed_rad_s", c.max_joint_speed_rad_s},
           {"max_joint_acc_rad_s2", c.max_joint_acc_rad_s2},
           {"max_root_speed_m_s", c.max_root_speed_m_s},
@@ -61,7 +66,6 @@ nlohmann::json to_json(const Stage1Config& c) {
           {"contact_flag_max_height_m", c.contact_flag_max_height_m},
           {"static_contact_margin_s", c.static_contact_margin_s},
           {"body_support_height_m", c.body_support_height_m},
-          {"acc_smoothing_s", c.acc_smoothing_s},
           {"residual_window_s", c.residual_window_s},
           {"friction", c.dynamics.friction},
           {"pyramid_edges", c.dynamics.pyramid_edges},

@@ -10,6 +10,11 @@
 namespace han::validator {
 namespace {
 
+// The most the reference is shifted to put a planted sole on the floor (the dip real feet show, SPEC
+// §5.1). Not stage 1's floor tolerance: that one is set from the deepest real dips and would let the
+// shift lower a floating reference by its whole tolerance.
+constexpr double kMaxGroundShiftM = 0.05;
+
 // Stage 1's contact groups at time t (its series is sampled uniformly from t = 0).
 std::array<std::uint8_t, 4> contacts_at(const Stage1Series& s, double t) {
   if (s.contacts.empty()) return {0, 0, 0, 0};
@@ -134,7 +139,7 @@ Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjM
   ref.qacc = std::move(traj->qacc);
   for (int k = 0; k < ref.samples(); ++k) ref.contacts.push_back(contacts_at(stage1.series, k * ref.dt));
   DataPtr d = make_data(m);
-  ground_reference(m, *cl, layout->root_qpos_adr + 2, s1config.floor_penetration_tolerance_m, static_cast<int>(std::lround(0.05 / ref.dt)), ref,
+  ground_reference(m, *cl, layout->root_qpos_adr + 2, kMaxGroundShiftM, static_cast<int>(std::lround(0.05 / ref.dt)), ref,
                    d.get());
   fill_dynamics(robot, m, *layout, *cl, s1config, ref, d.get());
   fill_com(m, ref, d.get());

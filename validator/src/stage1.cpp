@@ -29,29 +29,11 @@ struct Samples {
   std::vector<int> frame;
 };
 
-// Centred moving average of every qacc component over 2·half+1 samples (shrinking at the ends).
-void smooth_acc(StateTrajectory& s, int half) {
-  if (half <= 0 || s.count < 3) return;
-  const std::size_t nv = static_cast<std::size_t>(s.nv);
-  std::vector<double> prefix((static_cast<std::size_t>(s.count) + 1) * nv, 0.0);
-  for (int k = 0; k < s.count; ++k)
-    for (std::size_t i = 0; i < nv; ++i)
-      prefix[(static_cast<std::size_t>(k) + 1) * nv + i] = prefix[static_cast<std::size_t>(k) * nv + i] + s.qacc_at(k)[i];
-  for (int k = 0; k < s.count; ++k) {
-    const int lo = std::max(0, k - half), hi = std::min(s.count - 1, k + half);
-    double* a = s.qacc.data() + static_cast<std::size_t>(k) * nv;
-    for (std::size_t i = 0; i < nv; ++i)
-      a[i] = (prefix[(static_cast<std::size_t>(hi) + 1) * nv + i] - prefix[static_cast<std::size_t>(lo) * nv + i]) / (hi - lo + 1);
-  }
-}
-
-Result<Samples> id_samples(const Motion& motion, const QposLayout& layout, const mjModel* m, double rate_hz,
-                           double smoothing_s) {
+Result<Samples> id_samples(const Motion& motion, const QposLayout& layout, const mjModel* m, double rate_hz) {
   const double rate = rate_hz > 0 ? rate_hz : motion.fps;
   auto s = resample(motion, layout, m, rate);
   if (!s) return s.error();
   Samples out{std::move(s).value(), {}};
-  smooth_acc(out.states, static_cast<int>(std::floor(0.5 * smoothing_s * rate + 1e-9)));
   const int last = static_cast<int>(motion.frames.size()) - 1;
   for (int k = 0; k < out.states.count; ++k)
     out.frame.push_back(std::min(last, static_cast<int>(std::lround(out.states.time_at(k) * motion.fps))));
@@ -156,17 +138,21 @@ Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const 
   try {
     DataPtr d = make_data(m);
     const auto kin = stage1::frame_kinematics(m, d.get(), *layout, motion, *contacts);
+    const auto fit = stage1::fit_motion(motion, config.smoothing_cutoff_hz);
+    r.smoothing_cutoff_hz = fit.cutoff_hz;
     stage1::ViolationLog log;
-    stage1::check_joints(m, *layout, motion, config, log);
-    stage1::check_root(motion, config, log);
-    stage1::check_floor(m, kin, *contacts, config, log);
+    stage1::check_joints(m, *layout, motion, fit, config, log);
+    stage1::check_root(motion, fit, config, log);
+    stage1::check_floor(m, kin, *contacts, config, stage1::persistence_frames(config, motion.fps), log);
+    r.checks = log.checks();
     r.violations = log.sorted(config.max_violations_listed);
     for (const auto& v : r.violations) r.reasons.push_back(v.reason());
     r.kinematic_ok = r.violations.empty();
     const auto groups = stage1::group_motion(kin, *contacts, motion.fps);
     r.contacts_from_flags = motion.has_contacts();
     r.foot_skate_cm_s = stage1::foot_skate_cm_s(groups, stage1::static_contacts(motion, groups, config));
-    auto samples = id_samples(motion, *layout, m, config.id_rate_hz, config.acc_smoothing_s);
+    // The dynamics read the fit too: the forces of the motion, not of its capture noise.
+    auto samples = id_samples(config.smoothing_cutoff_hz > 0 ? fit.smoothed : motion, *layout, m, config.id_rate_hz);
     if (!samples) return samples.error();
     run_dynamics(robot, *layout, *contacts, *samples, stage1::dynamic_contacts(motion, groups, config), config, r);
   } catch (const MujocoError& e) {

@@ -9,8 +9,30 @@
 #include <vector>
 
 #include "han/validator/stage1.h"
+#include "smoothing_fit.h"
 
 namespace han::validator::stage1 {
+
+/// The smoothing fit of a motion (stage1_fit.cpp): per frame, the fitted speeds and accelerations the
+/// kinematic checks read, and the smoothed motion the inverse dynamics run on.
+struct FittedMotion {
+  double cutoff_hz = 0;   ///< the −3 dB frequency of the fit actually used
+  int half_width = 1;     ///< samples each side
+  int joints = 0;
+  Motion smoothed;        ///< the fit's values (quaternions renormalised), contact flags as given
+  std::vector<double> joint_speed, joint_acc;  ///< frames × joints, |d/dt|, |d²/dt²| (rad/s, rad/s²)
+  std::vector<double> root_speed, root_acc;    ///< per frame, m/s and m/s²
+  std::vector<double> root_angular_speed;      ///< per frame, rad/s
+  std::vector<double> root_jump;               ///< per frame, ‖raw root position − fit‖ (m)
+};
+
+FittedMotion fit_motion(const Motion& m, double cutoff_hz);
+void fit_rotation(const SmoothingFit& fit, const Motion& m, FittedMotion& out);
+
+/// The highest level the series x[k·stride + offset] stays at or above for `run` consecutive samples
+/// (max over i of min over [i, i+run)), and the first sample of that run; NaN (and its sample) when
+/// any sample is NaN: a metric that is not a number must fail its check.
+std::pair<double, int> persistent_peak(const std::vector<double>& x, std::size_t stride, std::size_t offset, int run);
 
 /// World positions the checks need, per raw frame (one mj_kinematics each).
 struct FrameKinematics {
@@ -29,19 +51,28 @@ FrameKinematics frame_kinematics(const mjModel* m, mjData* d, const QposLayout& 
 /// Collects violations: the first per key (code and joint/body), with a count.
 class ViolationLog {
  public:
-  /// `value` beyond `limit` at `frame`; the worst value (by magnitude of the excess) is kept.
-  void add(const std::string& code, int key, int frame, double value, double limit, const std::string& detail);
+  /// One rule's statistic for one key (a joint, a body): kept as the code's worst so far, and a
+  /// violation when it exceeds `limit` or is NaN. `count`: samples beyond the limit.
+  void check(const std::string& code, int key, int frame, double value, double limit, const std::string& detail,
+             int count);
+  /// The violations, by first frame.
   std::vector<KinematicViolation> sorted(int max_listed) const;
+  /// The worst statistic per code.
+  std::vector<Reason> checks() const;
 
  private:
-  std::map<std::pair<std::string, int>, KinematicViolation> first_;
+  std::map<std::pair<std::string, int>, KinematicViolation> violations_;
+  std::map<std::string, Reason> worst_;
 };
 
-void check_joints(const mjModel* m, const QposLayout& layout, const Motion& motion, const Stage1Config& c,
-                  ViolationLog& log);
-void check_root(const Motion& motion, const Stage1Config& c, ViolationLog& log);
+/// Samples a peak rule needs beyond its limit: min_violation_s at `fps`, at least 1.
+int persistence_frames(const Stage1Config& c, double fps);
+
+void check_joints(const mjModel* m, const QposLayout& layout, const Motion& motion, const FittedMotion& fit,
+                  const Stage1Config& c, ViolationLog& log);
+void check_root(const Motion& motion, const FittedMotion& fit, const Stage1Config& c, ViolationLog& log);
 void check_floor(const mjModel* m, const FrameKinematics& k, const ContactLayout& contacts, const Stage1Config& c,
-                 ViolationLog& log);
+                 int run, ViolationLog& log);
 
 using GroupFlags = std::vector<std::array<std::uint8_t, kContactGroups>>;
 

@@ -16,7 +16,9 @@ struct BandConfig {
   double reject_min_tracked_s = 1.0;     ///< d below this: reject (spam)
   double reject_max_skate_cm_s = 20.0;   ///< φ above this: reject (skate spam)
   double reject_max_residual_mean_g = 0.25;  ///< stage-1 residual mean above this: reject
-  double reject_max_residual_peak_g = 1.5;   ///< stage-1 residual peak above this: reject
+  /// Stage-1 residual windowed peak (max over windows of stage1.residual_window_s of the mean) above
+  /// this: reject. Windowed, so that a frame where a hovering real foot loses its contact does not count.
+  double reject_max_residual_window_g = 0.5;
   double reduced_max_tracked_s = 2.0;    ///< failed with d below this: reduced, otherwise low
   double b_max_mpjpe_mm = 80, b_max_skate_cm_s = 8;
   double a_max_mpjpe_mm = 50, a_max_skate_cm_s = 5;
@@ -34,7 +36,7 @@ struct BandInput {
   double mpjpe_mm = 0;
   double foot_skate_cm_s = 0;   ///< φ on the reference (stage 1)
   std::vector<Reason> kinematic_violations;  ///< stage-1 hard violations
-  double residual_g_mean = 0, residual_g_peak = 0;
+  double residual_g_mean = 0, residual_g_window_peak = 0;
   double assist_g_mean = 0;
 };
 

@@ -67,9 +67,10 @@ struct EvalRow {
   std::string band_name;
   double tracked_s = 0, duration_s = 0;
   double mpjpe_mm = 0, foot_skate_cm_s = 0;
-  double residual_g_mean = 0, residual_g_peak = 0;
+  double residual_g_mean = 0, residual_g_peak = 0, residual_g_window_peak = 0;
   double assist_g_mean = 0, assist_g_peak = 0;
   std::vector<Reason> reasons;
+  std::vector<Reason> checks;    ///< stage 1's worst value per kinematic check (GateResult::stage1.checks)
   double wall_s = 0;
   /// Accepted: survived at band ≥ 3 (C). A fake is caught when it is not accepted.
   bool accepted() const { return ran && survived && band >= 3; }
@@ -114,7 +115,10 @@ EvalSummary summarize_eval(const std::vector<EvalRow>& rows);
 std::string format_eval_tables(const EvalSummary& s);
 /// One line per case.
 std::string format_eval_rows(const std::vector<EvalRow>& rows);
-/// CSV, one row per case, with a header.
+/// Per stage-1 check (and the residual's mean and windowed peak): its limit, the feasible cases'
+/// percentiles (50, 95, 99, max) and each fake kind's median — what the thresholds are set from.
+std::string format_check_distributions(const std::vector<EvalRow>& rows);
+/// CSV, one row per case, with a header; the stage-1 check values come last, one column per code.
 std::string eval_rows_csv(const std::vector<EvalRow>& rows);
 /// {"rows": [...], "summary": {...}}.
 nlohmann::json eval_json(const std::vector<EvalRow>& rows, const EvalSummary& s);

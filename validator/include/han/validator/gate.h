@@ -49,6 +49,8 @@ struct GateOptions {
 /// Stage-1 numbers the verdict and the report use.
 struct Stage1Summary {
   std::vector<Reason> kinematic_violations;
+  std::vector<Reason> checks;              ///< every kinematic check's worst value and limit (calibration)
+  double smoothing_cutoff_hz = 0;
   double residual_g_mean = 0, residual_g_peak = 0;
   double foot_skate_cm_s = 0;              ///< φ
   std::vector<double> peak_torque_ratio;   ///< implied by the contact-consistent inverse dynamics
@@ -62,6 +64,7 @@ struct GateResult {
   double mpjpe_mm = 0, world_mpjpe_mm = 0, e_vel_mm = 0, e_acc_mm = 0;
   double foot_skate_cm_s = 0, sim_foot_skate_cm_s = 0;
   double residual_g_mean = 0, residual_g_peak = 0;
+  double residual_g_window_peak = 0;  ///< max over stage1.residual_window_s windows of the mean
   double assist_budget = 0, assist_g_mean = 0, assist_g_peak = 0;
   int band = 0;
   std::string band_name;

@@ -16,10 +16,15 @@
 
 namespace han::validator {
 
-/// Thresholds, with the defaults the gate uses unless config/ says otherwise. Speeds and accelerations
-/// of the kinematic checks are finite differences of the raw frames (forward for speed, central second
-/// difference for acceleration), so a one-frame teleport shows at any fps.
+/// Thresholds, with the defaults the gate uses unless config/ says otherwise (docs/validator.md shows
+/// the distributions on real captures and fakes they were set from). Speeds and accelerations come from
+/// a smoothing fit of the frames (a Savitzky–Golay quadratic with a stated −3 dB cutoff), not from raw
+/// finite differences; a peak rule breaks only when its value stays beyond the limit for
+/// min_violation_s; a teleport is a raw root position far from that fit.
 struct Stage1Config {
+  // The smoothing fit and the persistence every peak rule needs.
+  double smoothing_cutoff_hz = 8.0;          ///< −3 dB cutoff of the fit (≤ 0: 3-sample central differences)
+  double min_violation_s = 0.05;             ///< a peak rule breaks only when held this long (≥ 1 frame)
   // Hard kinematic checks.
   double joint_limit_tolerance_rad = 0.05;   ///< beyond the MJCF range by more than this: violation (≈3°:
                                              ///< retargeting rounds at the limits; a fake goes well past)
@@ -28,6 +33,7 @@ struct Stage1Config {
   double max_root_speed_m_s = 8.0;           ///< above a retargeted sprint; a 0.5 m one-frame jump at 30 fps is 15
   double max_root_acc_m_s2 = 80.0;           ///< ~8 g (jump landings stay below ~5 g); that teleport is 450 m/s²
   double max_root_angular_speed_rad_s = 25.0;
+  double max_root_jump_m = 0.1;              ///< raw root position this far from the fit: a discontinuity
   double floor_penetration_tolerance_m = 0.05;  ///< retargeted feet dip 1–4 cm (SPEC §5.1)
   double max_root_tilt_deg = 120.0;          ///< root z-axis further than this from world up: upside-down
                                              ///< (lying on the floor, 90°, stays allowed)
@@ -53,13 +59,6 @@ struct Stage1Config {
   // Inverse dynamics.
   ContactDynamicsConfig dynamics;
   double id_rate_hz = 0;                     ///< 0: the motion's own frames; else resampled at this rate
-  /// Accelerations are averaged over a centred window of about this length (2·floor(½·s·rate)+1 samples,
-  /// 3 at 30 fps) before the dynamics (0: off):
-  /// finite differences of mocap amplify its jitter (2 mm white noise at 30 fps is ~1 g), and the
-  /// friction cone cannot absorb the downward half of it. Off by default: on the zoo even 3 samples at
-  /// 30 fps halve the residual of the ×3 time warp (0.51 → 0.30 m·g mean) and its windowed torque ratio
-  /// (1.41 → 0.89), and SPEC §5.2 measured 0.08 m·g on real windows without smoothing.
-  double acc_smoothing_s = 0;
   int max_violations_listed = 32;            ///< reasons kept (the count is always exact)
   double residual_window_s = 1.0;            ///< window of Stage1Result::residual_g_window_peak
 };
@@ -90,6 +89,10 @@ struct Stage1Series {
 
 struct Stage1Result {
   bool kinematic_ok = true;
+  /// Every check's worst value over the motion (per code: the worst joint or body) with its limit,
+  /// violated or not: what the thresholds were calibrated on.
+  std::vector<Reason> checks;
+  double smoothing_cutoff_hz = 0;    ///< the −3 dB frequency of the fit actually used at this fps
   std::vector<KinematicViolation> violations;  ///< first occurrence per code (and joint)
   std::vector<std::string> reasons;            ///< violations[i].reason(), same order
   double residual_g_mean = 0;        ///< mean over samples of ‖residual force‖ / (m·g)

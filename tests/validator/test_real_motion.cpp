@@ -1,0 +1,63 @@
+// Real retargeted captures (../shared/reference/motions/g1_moves, CC BY 4.0, see its README): short
+// windows of a few clips pass the gate at the default budget with band ≥ 3 (C), and every fake made from
+// them (hanctl fake's kinds) is caught. Stage 1 must read physics, not capture noise (issue 11).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "han/validator/eval.h"
+#include "test_gate_util.h"
+
+namespace han::validator {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kMoves = fs::path(HAN_REFERENCE_DIR) / "motions" / "g1_moves";
+
+// Four clips (dances and moves), the first 4-s window of each. Not every clip qualifies today, and the
+// reasons are documented in docs/validator.md: B_Fence2 and M_ShortMove15 skate above the 20 cm/s spam
+// rule of SPEC §5.4 (markerless foot skate), and the opening seconds of quiet clips (B_HandsUp,
+// B_StretchDance) stay within the motors even played ×3 faster, so that "fake" is physically executable.
+std::vector<EvalCase> cases() {
+  EvalLoadOptions o;
+  o.csv_fps = 60;  // g1_moves is 60 fps (its README)
+  o.window_s = 4.0;
+  o.max_windows = 1;
+  o.fakes = true;
+  std::vector<EvalCase> all;
+  for (const char* clip : {"J_Dance18_TikTok", "J_ShortDance16_JazzWalk", "M_Move11", "M_Move18"}) {
+    const fs::path file = kMoves / (std::string(clip) + ".csv");
+    if (!fs::exists(file)) {
+      ADD_FAILURE() << "missing " << file << ": the real-motion reference set must be at ../shared/reference/motions/g1_moves";
+      return {};
+    }
+    auto more = load_eval_file(file.string(), testing::g1(), o);
+    all.insert(all.end(), more.begin(), more.end());
+  }
+  return all;
+}
+
+TEST(RealMotion, G1MovesWindowsPassAndTheirFakesAreCaught) {
+  const auto cs = cases();
+  ASSERT_FALSE(cs.empty());
+  const auto rows = run_eval(testing::default_gate(), cs, EvalRunOptions{});
+  std::printf("%s", format_eval_rows(rows).c_str());
+  for (const EvalRow& r : rows) {
+    std::string why;
+    for (const Reason& x : r.reasons) why += x.text() + "; ";
+    if (r.feasible) {
+      EXPECT_TRUE(r.ran && r.survived) << r.name << ": " << why;
+      EXPECT_GE(r.band, 3) << r.name << ": " << why;
+    } else {
+      EXPECT_FALSE(r.accepted()) << r.name << " should be caught";
+    }
+  }
+  const EvalSummary s = summarize_eval(rows);
+  std::printf("%s", format_eval_tables(s).c_str());
+  EXPECT_EQ(s.real.cases, 4);
+  EXPECT_EQ(s.fakes.cases, static_cast<int>(4 * fake_kind_names().size()));
+}
+
+}  // namespace
+}  // namespace han::validator
