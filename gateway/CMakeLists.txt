@@ -4,3 +4,16 @@ file(GLOB HAN_HANCTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hanct
 add_executable(hanctl ${HAN_HANCTL_SOURCES})
 target_include_directories(hanctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/hanctl)
 target_link_libraries(hanctl PRIVATE han::eip712 han::validator han::registry CLI11::CLI11 spdlog::spdlog)
+
+# --- HTTP server (han::gateway_http; g-http's block) ---
+# Boost.Beast/Asio are header-only in Debian's libboost-dev; prometheus-cpp core only (we serve /metrics ourselves).
+find_package(prometheus-cpp CONFIG REQUIRED)
+file(GLOB HAN_HTTP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/http/*.cpp)
+add_library(han_gateway_http ${HAN_HTTP_SOURCES})
+add_library(han::gateway_http ALIAS han_gateway_http)
+target_include_directories(han_gateway_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/http)
+target_link_libraries(han_gateway_http PUBLIC han::registry han::validator nlohmann_json::nlohmann_json
+                                       PRIVATE prometheus-cpp::core spdlog::spdlog Boost::headers Threads::Threads)
+target_link_libraries(hanctl PRIVATE han::gateway_http)
+# --- end HTTP server ---

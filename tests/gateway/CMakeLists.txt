@@ -9,3 +9,8 @@ add_dependencies(hanctl_crypto_tests hanctl)
 han_add_gtest(hanctl_zoo_tests SOURCES test_cli_zoo.cpp LIBS han::validator LABELS fast)
 target_compile_definitions(hanctl_zoo_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(hanctl_zoo_tests hanctl)
+
+# --- HTTP server (g-http) ---
+# The transport in-process on a real socket with a real registry (episode work: a controllable backend).
+han_add_gtest(http_server_tests SOURCES test_http_server.cpp LIBS han::gateway_http Boost::headers LABELS fast)
+# --- end HTTP server ---

@@ -1,0 +1,345 @@
+openapi: 3.0.3
+info:
+  title: Humanoid Network Oracle Gateway
+  version: 0.1.0
+  description: |
+    Re-runs the physics gate on scored motion episodes, signs EIP-712 attestations, appends them to an
+    RFC 6962 log and keeps the veHAN, Motion Credit and eligibility ledgers (claims hard-disabled).
+    Every error is `{error, detail, field}`; 429/503 carry `Retry-After`. Authenticated endpoints take
+    `Authorization: Bearer <API key>` (`hanctl apikey create --data-dir DIR --role ROLE`); an `admin` key
+    passes every role check. The log, attestations, checkpoints and validator info are public.
+servers:
+  - url: http://127.0.0.1:8740
+components:
+  securitySchemes:
+    apiKey: {type: http, scheme: bearer, description: "roles: ingest, indexer, auditor, admin"}
+  headers:
+    RetryAfter: {description: seconds to wait, schema: {type: integer}}
+  schemas:
+    Error:
+      type: object
+      required: [error, detail, field]
+      properties:
+        error: {type: string, description: "stable code, e.g. missing_field, invalid_field, unauthorized, forbidden, rate_limited, queue_full, client_queue_full, shutting_down, body_too_large, headers_too_large, not_found, method_not_allowed, claims_disabled, device_not_bound, invalid_submission_signature, episode_hash_mismatch"}
+        detail: {type: string}
+        field: {type: string, description: "the offending input path (e.g. motionCsv.frames[3].joints[2], Authorization, index); empty when none"}
+    Address: {type: string, pattern: "^0x[0-9a-fA-F]{40}$"}
+    Bytes32: {type: string, pattern: "^0x[0-9a-fA-F]{64}$"}
+    Signature: {type: string, pattern: "^0x[0-9a-fA-F]{130}$", description: "65 bytes r‖s‖v, v ∈ {27, 28}, low-s"}
+    Wei: {type: string, pattern: "^(0|[1-9][0-9]*)$", description: uint256 as a decimal string}
+    TypedData:
+      type: object
+      description: an eth_signTypedData_v4 document (types, primaryType, domain, message)
+      required: [types, primaryType, domain, message]
+      properties:
+        types: {type: object}
+        primaryType: {type: string}
+        domain:
+          type: object
+          properties:
+            name: {type: string, example: Humanoid Network Oracle}
+            version: {type: string, example: "1"}
+            chainId: {type: integer, example: 84532}
+            verifyingContract: {$ref: "#/components/schemas/Address"}
+        message: {type: object}
+    Physics:
+      type: object
+      properties:
+        survived: {type: boolean}
+        trackedMs: {type: integer}
+        mpjpeMicrometers: {type: integer}
+        footSkateMicrometersPerSecond: {type: integer}
+        residualBps: {type: integer}
+        assistBps: {type: integer}
+    InclusionProof:
+      type: object
+      description: the document of `hanctl log prove --index` (RFC 6962 audit path, leaf to root)
+      properties:
+        type: {type: string, enum: [inclusion]}
+        leaf_index: {type: integer}
+        tree_size: {type: integer}
+        leaf_hash: {$ref: "#/components/schemas/Bytes32"}
+        root: {$ref: "#/components/schemas/Bytes32"}
+        proof: {type: array, items: {$ref: "#/components/schemas/Bytes32"}}
+    ConsistencyProof:
+      type: object
+      description: the document of `hanctl log prove --from --to`
+      properties:
+        type: {type: string, enum: [consistency]}
+        size1: {type: integer}
+        size2: {type: integer}
+        root1: {$ref: "#/components/schemas/Bytes32"}
+        root2: {$ref: "#/components/schemas/Bytes32"}
+        proof: {type: array, items: {$ref: "#/components/schemas/Bytes32"}}
+    Attestation:
+      type: object
+      required: [typedData, signatures, digest, logIndex, inclusionProof, band, metrics]
+      properties:
+        typedData: {$ref: "#/components/schemas/TypedData"}
+        signatures: {type: array, items: {$ref: "#/components/schemas/Signature"}, description: "one, or m of n oracle keys in quorum mode"}
+        digest: {$ref: "#/components/schemas/Bytes32"}
+        logIndex: {type: integer}
+        inclusionProof: {$ref: "#/components/schemas/InclusionProof"}
+        band: {type: integer, description: "0 reject, 1 reduced, 2 low, 3 C, 4 B, 5 A"}
+        metrics: {$ref: "#/components/schemas/Physics"}
+    Checkpoint:
+      type: object
+      required: [typedData, signatures, digest, treeSize, rootHash]
+      properties:
+        typedData: {$ref: "#/components/schemas/TypedData"}
+        signatures: {type: array, items: {$ref: "#/components/schemas/Signature"}}
+        digest: {$ref: "#/components/schemas/Bytes32"}
+        treeSize: {type: integer}
+        rootHash: {$ref: "#/components/schemas/Bytes32"}
+    EpisodeRequest:
+      type: object
+      description: give exactly one of `motion` (SPEC §4.1 JSON) and `motionCsv` + `fps`
+      required: [robot, task, contributor, capturedAt, submissionSignature, scores, diversity]
+      additionalProperties: false
+      properties:
+        robot: {type: string, example: unitree_g1}
+        task: {type: string, example: walk_forward}
+        contributor: {$ref: "#/components/schemas/Address"}
+        capturedAt: {type: integer, description: "Unix seconds; ≤ now + 5 min and not older than the configured age"}
+        motion: {type: object, description: "SPEC §4.1 JSON motion (quaternion wxyz)"}
+        motionCsv: {type: string, description: "LAFAN1→G1 CSV, no header: x,y,z,qx,qy,qz,qw, then the joints"}
+        fps: {type: number, minimum: 10, maximum: 240}
+        episodeHash: {$ref: "#/components/schemas/Bytes32"}
+        submissionSignature: {$ref: "#/components/schemas/Signature"}
+        scores: {type: object, additionalProperties: {type: number, minimum: 0, maximum: 1}, description: "the configured score names (default V1, V2, V3)"}
+        diversity: {type: number, minimum: 0, maximum: 1}
+        embedding: {type: array, items: {type: number}}
+        physics: {type: object, description: "upstream physics numbers: only compared and flagged"}
+        source: {type: string}
+        embodiment: {type: string}
+        scene: {type: string}
+        taskDescription: {type: string}
+    VeCreate:
+      type: object
+      required: [eventId, owner, amount, unlockTime, at]
+      properties:
+        eventId: {type: string, description: "the chain event's id (txhash:logIndex)"}
+        owner: {$ref: "#/components/schemas/Address"}
+        amount: {$ref: "#/components/schemas/Wei"}
+        unlockTime: {type: integer, description: rounded down to a week}
+        at: {type: integer, description: block timestamp}
+    VeLock:
+      type: object
+      properties:
+        owner: {$ref: "#/components/schemas/Address"}
+        amount: {$ref: "#/components/schemas/Wei"}
+        unlockTime: {type: integer}
+        power: {$ref: "#/components/schemas/Wei"}
+        at: {type: integer}
+  responses:
+    Error:
+      description: "an error {error, detail, field}"
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    Overload:
+      description: "429 (this key's rate or queue share) / 503 (queue full, shutting down)"
+      headers: {Retry-After: {$ref: "#/components/headers/RetryAfter"}}
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+paths:
+  /v1/episodes:
+    post:
+      summary: Submit a scored episode; the gateway re-runs the gate, signs, logs and records eligibility
+      security: [{apiKey: []}]
+      description: "role ingest. Runs on the bounded validator pool."
+      requestBody: {required: true, content: {application/json: {schema: {$ref: "#/components/schemas/EpisodeRequest"}}}}
+      responses:
+        "201": {description: accepted, content: {application/json: {schema: {$ref: "#/components/schemas/Attestation"}}}}
+        "200": {description: "the same episode again: the same body, nothing new recorded", content: {application/json: {schema: {$ref: "#/components/schemas/Attestation"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+        "413": {$ref: "#/components/responses/Error"}
+        "422":
+          description: rejected by the gate
+          content: {application/json: {schema: {type: object, properties: {error: {type: string, enum: [rejected]}, reasons: {type: array, items: {type: string}}}}}}
+        "429": {$ref: "#/components/responses/Overload"}
+        "503": {$ref: "#/components/responses/Overload"}
+  /v1/validate:
+    post:
+      summary: Dry run of the gate (no attestation, nothing recorded)
+      security: [{apiKey: []}]
+      description: "role ingest or auditor; body: `motion` or `motionCsv` + `fps` (other episode fields are optional)"
+      requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
+      responses:
+        "200": {description: the gate's numbers and band, content: {application/json: {schema: {type: object}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "429": {$ref: "#/components/responses/Overload"}
+        "503": {$ref: "#/components/responses/Overload"}
+  /v1/attestations/{hash}:
+    get:
+      summary: The attestation of an episode, with an inclusion proof against the newest checkpoint
+      parameters: [{name: hash, in: path, required: true, schema: {$ref: "#/components/schemas/Bytes32"}}]
+      responses:
+        "200": {description: the submit body, content: {application/json: {schema: {$ref: "#/components/schemas/Attestation"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+  /v1/log/checkpoint:
+    get:
+      summary: The newest signed LogCheckpoint
+      responses:
+        "200": {description: checkpoint, content: {application/json: {schema: {$ref: "#/components/schemas/Checkpoint"}}}}
+        "404": {$ref: "#/components/responses/Error"}
+    post:
+      summary: Sign a checkpoint of the current tree now (never two for one size)
+      security: [{apiKey: []}]
+      description: role admin
+      responses:
+        "200": {description: checkpoint, content: {application/json: {schema: {$ref: "#/components/schemas/Checkpoint"}}}}
+        "201": {description: checkpoint, content: {application/json: {schema: {$ref: "#/components/schemas/Checkpoint"}}}}
+        "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
+  /v1/log/entries:
+    get:
+      summary: Leaves of the log (attestation digests)
+      parameters:
+        - {name: start, in: query, schema: {type: integer, default: 0}}
+        - {name: count, in: query, schema: {type: integer, default: 100, maximum: 1000}}
+      responses:
+        "200":
+          description: entries
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  treeSize: {type: integer}
+                  start: {type: integer}
+                  entries: {type: array, items: {type: object, properties: {index: {type: integer}, digest: {$ref: "#/components/schemas/Bytes32"}, leafHash: {$ref: "#/components/schemas/Bytes32"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+  /v1/log/proof/inclusion:
+    get:
+      summary: Inclusion proof of leaf `index` in the tree of `size` leaves (default the current size)
+      parameters:
+        - {name: index, in: query, required: true, schema: {type: integer}}
+        - {name: size, in: query, schema: {type: integer}}
+      responses:
+        "200": {description: proof, content: {application/json: {schema: {$ref: "#/components/schemas/InclusionProof"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+  /v1/log/proof/consistency:
+    get:
+      summary: Consistency proof between tree sizes `from` and `to`
+      parameters:
+        - {name: from, in: query, required: true, schema: {type: integer, minimum: 1}}
+        - {name: to, in: query, required: true, schema: {type: integer}}
+      responses:
+        "200": {description: proof, content: {application/json: {schema: {$ref: "#/components/schemas/ConsistencyProof"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+  /v1/devices:
+    post:
+      summary: Bind a capture device to a contributor (one device, one contributor, once)
+      security: [{apiKey: []}]
+      description: "role ingest. `typedData` is a DeviceBinding under the gateway's domain, signed by the contributor."
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [typedData, signature]
+              properties:
+                typedData: {$ref: "#/components/schemas/TypedData"}
+                signature: {$ref: "#/components/schemas/Signature"}
+      responses:
+        "201": {description: bound, content: {application/json: {schema: {type: object, properties: {device: {$ref: "#/components/schemas/Address"}, contributor: {$ref: "#/components/schemas/Address"}, boundAt: {type: integer}}}}}}
+        "200": {description: the same binding again}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+  /v1/vehan/locks:
+    post:
+      summary: Mirror a VotingEscrow create_lock event (indexer); a replayed eventId is a no-op
+      security: [{apiKey: []}]
+      requestBody: {required: true, content: {application/json: {schema: {$ref: "#/components/schemas/VeCreate"}}}}
+      responses: &veResponses
+        "200": {description: the lock after the event, content: {application/json: {schema: {$ref: "#/components/schemas/VeLock"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
+  /v1/vehan/locks/increase:
+    post:
+      summary: Mirror increase_amount (body eventId, owner, amount, at)
+      security: [{apiKey: []}]
+      requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
+      responses: *veResponses
+  /v1/vehan/locks/extend:
+    post:
+      summary: Mirror increase_unlock_time (body eventId, owner, unlockTime, at)
+      security: [{apiKey: []}]
+      requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
+      responses: *veResponses
+  /v1/vehan/locks/withdraw:
+    post:
+      summary: Mirror withdraw (body eventId, owner, at)
+      security: [{apiKey: []}]
+      requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
+      responses: *veResponses
+  /v1/vehan/{address}:
+    get:
+      summary: A veHAN lock and its power now (or at `at`)
+      security: [{apiKey: []}]
+      parameters:
+        - {name: address, in: path, required: true, schema: {$ref: "#/components/schemas/Address"}}
+        - {name: at, in: query, schema: {type: integer}}
+      responses:
+        "200": {description: lock, content: {application/json: {schema: {$ref: "#/components/schemas/VeLock"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+  /v1/credits/purchases:
+    post:
+      summary: Mirror a Motion Credit purchase (indexer); a replayed eventId answers 200 with replay true
+      security: [{apiKey: []}]
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [eventId, buyer, hanAmount, at]
+              properties:
+                eventId: {type: string}
+                buyer: {$ref: "#/components/schemas/Address"}
+                hanAmount: {$ref: "#/components/schemas/Wei"}
+                at: {type: integer}
+      responses:
+        "201": {description: "receipt {credits, epoch, routed {pool: wei}, replay}"}
+        "200": {description: replay}
+        "400": {$ref: "#/components/responses/Error"}
+  /v1/credits/{address}:
+    get:
+      summary: "Capacity this epoch {epoch, baseCapacity, credits, used, available} and totals {creditsBought, hanSpent, hanBurned, hanSunk}"
+      security: [{apiKey: []}]
+      parameters: [{name: address, in: path, required: true, schema: {$ref: "#/components/schemas/Address"}}]
+      responses:
+        "200": {description: capacity and totals}
+        "400": {$ref: "#/components/responses/Error"}
+  /v1/eligibility/{address}:
+    get:
+      summary: "Eligibility records {contributor, claimable: false, totalWeight, records[]} (future reward weight, never claimable)"
+      security: [{apiKey: []}]
+      parameters: [{name: address, in: path, required: true, schema: {$ref: "#/components/schemas/Address"}}]
+      responses:
+        "200": {description: records}
+        "400": {$ref: "#/components/responses/Error"}
+  /v1/claims:
+    post:
+      summary: Reward claims are hard-disabled
+      responses:
+        "403": {description: "always {error: claims_disabled}", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+  /v1/validator:
+    get:
+      summary: "The validatorId and its parts {validatorId, validatorVersion, mujocoVersion, robot, modelKeccak, params}"
+      responses:
+        "200": {description: validator identity}
+  /healthz:
+    get:
+      summary: "Liveness {status, logSize, oracle, domain}; 503 while shutting down"
+      responses:
+        "200": {description: up}
+        "503": {description: draining}
+  /metrics:
+    get:
+      summary: Prometheus text (requests by route and status, latency, episodes by band, MPJPE and foot-skate histograms, queue depth, validator seconds, log size, signatures made)
+      responses:
+        "200": {description: text/plain; version=0.0.4}

@@ -1,0 +1,141 @@
+#include "session.h"
+
+#include <chrono>
+#include <optional>
+
+#include <boost/asio/dispatch.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+
+#include "json_log.h"
+
+namespace han::gateway::http {
+
+namespace {
+
+namespace beast = boost::beast;
+namespace bhttp = boost::beast::http;
+namespace net = boost::asio;
+
+class Session : public std::enable_shared_from_this<Session> {
+ public:
+  Session(net::ip::tcp::socket socket, SessionContext& ctx) : stream_(std::move(socket)), ctx_(ctx) {
+    beast::error_code ec;
+    const auto ep = stream_.socket().remote_endpoint(ec);
+    if (!ec) remote_ = ep.address().to_string();
+  }
+
+  void start() { net::dispatch(stream_.get_executor(), beast::bind_front_handler(&Session::read, shared_from_this())); }
+
+ private:
+  void read() {
+    parser_.emplace();
+    parser_->body_limit(ctx_.config.max_body_bytes);
+    parser_->header_limit(static_cast<std::uint32_t>(ctx_.config.max_header_bytes));
+    stream_.expires_after(std::chrono::milliseconds(ctx_.config.read_timeout_ms));
+    bhttp::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&Session::on_read, shared_from_this()));
+  }
+
+  void on_read(beast::error_code ec, std::size_t) {
+    if (ec == bhttp::error::end_of_stream || ec == beast::error::timeout || ec == net::error::operation_aborted ||
+        ec == net::error::connection_reset || ec == net::error::eof) {
+      return close();
+    }
+    started_ = std::chrono::steady_clock::now();
+    if (ec == bhttp::error::body_limit) {
+      return refuse(error_answer(413, "body_too_large", "the body exceeds " + std::to_string(ctx_.config.max_body_bytes) + " bytes", "body"));
+    }
+    if (ec == bhttp::error::header_limit) {
+      return refuse(error_answer(431, "headers_too_large", "the headers exceed " + std::to_string(ctx_.config.max_header_bytes) + " bytes", "headers"));
+    }
+    if (ec) return refuse(error_answer(400, "bad_request", "malformed HTTP request: " + ec.message(), "request"));
+    handle(parser_->release());
+  }
+
+  // The request could not be read whole: answer, then close (the rest of its bytes are not HTTP).
+  void refuse(Answer a) {
+    keep_alive_ = false;
+    ++ctx_.pending;
+    write(std::move(a), "unparsed", "-");
+  }
+
+  void handle(bhttp::request<bhttp::string_body> msg) {
+    Request req;
+    req.method = std::string(msg.method_string());
+    split_target(std::string_view(msg.target().data(), msg.target().size()), req);
+    req.authorization = std::string(msg[bhttp::field::authorization]);
+    req.body = std::move(msg.body());
+    req.remote = remote_;
+    keep_alive_ = msg.keep_alive() && !ctx_.draining;
+    version_ = msg.version();
+    stream_.expires_never();  // the answer may take a validator run; the deadline is for reading only
+    ++ctx_.pending;
+    auto self = shared_from_this();
+    const std::string method = req.method;
+    ctx_.dispatcher.dispatch(std::move(req), [self, method](Answer a, const Route* route) {
+      std::string name = route ? route->pattern : "unmatched";
+      const bool text = route && route->text;
+      net::post(self->stream_.get_executor(), [self, a = std::move(a), name = std::move(name), method, text]() mutable {
+        self->write(std::move(a), name, method, text);
+      });
+    });
+  }
+
+  void write(Answer a, const std::string& route, const std::string& method, bool text = false) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    ctx_.metrics.request(route, method, a.status, seconds);
+    if (a.status >= 400) {
+      log_json(a.status >= 500 ? spdlog::level::warn : spdlog::level::info, "request",
+               {{"method", method}, {"route", route}, {"status", a.status}, {"ms", seconds * 1000},
+                {"error", a.body.value("error", "")}, {"remote", remote_}});
+    }
+    res_ = {};
+    res_.version(version_);
+    res_.result(static_cast<bhttp::status>(a.status));
+    res_.set(bhttp::field::server, "han-gateway");
+    if (text) {
+      res_.set(bhttp::field::content_type, "text/plain; version=0.0.4; charset=utf-8");
+      res_.body() = a.body.is_string() ? a.body.get<std::string>() : a.body.dump();
+    } else {
+      res_.set(bhttp::field::content_type, "application/json");
+      res_.body() = a.body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+    if (a.retry_after_s) res_.set(bhttp::field::retry_after, std::to_string(*a.retry_after_s));
+    if (ctx_.draining) keep_alive_ = false;
+    res_.keep_alive(keep_alive_);
+    res_.prepare_payload();
+    stream_.expires_after(std::chrono::milliseconds(ctx_.config.read_timeout_ms));  // a client that never reads
+    bhttp::async_write(stream_, res_, beast::bind_front_handler(&Session::on_write, shared_from_this()));
+  }
+
+  void on_write(beast::error_code ec, std::size_t) {
+    --ctx_.pending;
+    if (ec || !keep_alive_) return close();
+    read();
+  }
+
+  void close() {
+    beast::error_code ec;
+    stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+    stream_.close();
+  }
+
+  beast::tcp_stream stream_;
+  beast::flat_buffer buffer_;
+  std::optional<bhttp::request_parser<bhttp::string_body>> parser_;
+  bhttp::response<bhttp::string_body> res_;
+  SessionContext& ctx_;
+  std::string remote_;
+  unsigned version_ = 11;
+  bool keep_alive_ = false;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace
+
+void start_session(net::ip::tcp::socket socket, SessionContext& ctx) {
+  std::make_shared<Session>(std::move(socket), ctx)->start();
+}
+
+}  // namespace han::gateway::http

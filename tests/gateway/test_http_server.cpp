@@ -1,0 +1,306 @@
+// The HTTP layer on a real socket, in-process, with a real registry: routing (404/405), errors as
+// {error, detail, field}, roles, limits (413/431), slow clients, keep-alive, the ledger endpoints, the
+// bounded queue (429/503 + Retry-After) and shutdown. The episode work is a controllable backend here
+// (the pipeline's own tests and test_http_e2e cover the real one): these tests are about the transport.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <condition_variable>
+#include <filesystem>
+#include <future>
+#include <mutex>
+#include <thread>
+
+#include "han/eip712/hash.h"
+#include "han/eip712/oracle_types.h"
+#include "han/gateway/http/server.h"
+#include "http_client.h"
+
+namespace han::gateway::http {
+namespace {
+
+using nlohmann::json;
+using test::HttpClient;
+using test::HttpReply;
+
+constexpr const char* kIngest = "ingest-key-0123456789abcdef";
+constexpr const char* kIngest2 = "ingest-key-second-0123456789";
+constexpr const char* kIndexer = "indexer-key-0123456789abcdef";
+constexpr const char* kAuditor = "auditor-key-0123456789abcdef";
+constexpr std::uint64_t kNow = 1'800'000'000;
+
+// A gate-like job the test can hold and release, to fill the pool on purpose.
+struct Latch {
+  std::mutex mu;
+  std::condition_variable cv;
+  bool open = false;
+  int entered = 0;
+  void wait() {
+    std::unique_lock l(mu);
+    ++entered;
+    cv.notify_all();
+    cv.wait(l, [this] { return open; });
+  }
+  void release() {
+    std::lock_guard l(mu);
+    open = true;
+    cv.notify_all();
+  }
+  void wait_entered(int n) {
+    std::unique_lock l(mu);
+    cv.wait(l, [&] { return entered >= n; });
+  }
+};
+
+class HttpServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("han_http_" + std::to_string(::getpid()) + "_" +
+                                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    registry::RegistryConfig rc;
+    rc.ledger.tge_time = kNow - 86400;
+    rc.ledger.base_capacity = 10;
+    rc.ledger.credit_price_wei = uint256("1000000000000000000");
+    reg_ = std::shared_ptr<registry::Registry>(registry::Registry::open((dir_ / "r.db").string(), rc).value().release());
+    ASSERT_TRUE(reg_->add_api_key("ingest", registry::Role::ingest, kIngest, kNow).ok());
+    ASSERT_TRUE(reg_->add_api_key("ingest2", registry::Role::ingest, kIngest2, kNow).ok());
+    ASSERT_TRUE(reg_->add_api_key("indexer", registry::Role::indexer, kIndexer, kNow).ok());
+    ASSERT_TRUE(reg_->add_api_key("auditor", registry::Role::auditor, kAuditor, kNow).ok());
+    config_.listen = "127.0.0.1:0";
+    config_.read_timeout_ms = 400;
+    config_.max_body_bytes = 4096;
+    config_.max_header_bytes = 2048;
+    config_.validator_workers = 1;
+    config_.queue_capacity = 1;
+    config_.queue_per_key = 2;
+  }
+  void TearDown() override {
+    server_.reset();
+    reg_.reset();
+    std::filesystem::remove_all(dir_);
+  }
+
+  void start(EpisodeBackend backend = {}) {
+    ServerDeps deps;
+    deps.config = config_;
+    deps.registry = reg_.get();
+    deps.episodes = std::move(backend);
+    deps.oracle_address = "0x0000000000000000000000000000000000000001";
+    deps.clock = [] { return kNow; };
+    server_ = Server::start(std::move(deps)).value();
+  }
+  HttpClient client() { return HttpClient("127.0.0.1", server_->port()); }
+
+  // A backend whose submissions wait on the latch, then answer 201 with the body's "n".
+  EpisodeBackend held_backend() {
+    EpisodeBackend b;
+    b.submit_episode = [this](const json& req) {
+      latch_.wait();
+      return Answer{201, {{"n", req.value("n", -1)}}, {}};
+    };
+    return b;
+  }
+
+  static void expect_error(const HttpReply& r, int status, const std::string& error, const std::string& field) {
+    EXPECT_EQ(r.status, status) << r.body;
+    const json j = r.json();
+    ASSERT_TRUE(j.is_object()) << r.body;
+    EXPECT_EQ(j.value("error", ""), error) << r.body;
+    EXPECT_EQ(j.value("field", "?"), field) << r.body;
+    EXPECT_TRUE(j.contains("detail")) << r.body;
+  }
+
+  std::filesystem::path dir_;
+  std::shared_ptr<registry::Registry> reg_;
+  ServerConfig config_;
+  std::unique_ptr<Server> server_;
+  Latch latch_;
+};
+
+TEST_F(HttpServerTest, UnknownPathIs404AndWrongMethodIs405) {
+  start();
+  auto c = client();
+  expect_error(c.get("/v1/nothing"), 404, "not_found", "path");
+  expect_error(c.request("DELETE", "/v1/log/checkpoint"), 405, "method_not_allowed", "method");
+  expect_error(c.get("/v1/claims"), 405, "method_not_allowed", "method");
+}
+
+TEST_F(HttpServerTest, HealthzAndMetricsOnOneKeepAliveConnection) {
+  start();
+  auto c = client();
+  auto h = c.get("/healthz");
+  EXPECT_EQ(h.status, 200);
+  EXPECT_EQ(h.json()["status"], "ok");
+  EXPECT_TRUE(c.connected());  // keep-alive: the next request reuses the connection
+  auto m = c.get("/metrics");
+  EXPECT_EQ(m.status, 200);
+  EXPECT_NE(m.headers["Content-Type"].find("text/plain"), std::string::npos);
+  EXPECT_NE(m.body.find("han_http_requests_total{method=\"GET\",route=\"/healthz\",status=\"200\"} 1"), std::string::npos) << m.body;
+  EXPECT_NE(m.body.find("han_log_size 0"), std::string::npos);
+}
+
+TEST_F(HttpServerTest, RolesByBearerKey) {
+  start();
+  auto c = client();
+  const std::string lock = R"({"eventId":"e1","owner":"0x00000000000000000000000000000000000000b1","amount":"100","unlockTime":1900000000,"at":1800000000})";
+  expect_error(c.post("/v1/vehan/locks", lock), 401, "unauthorized", "Authorization");
+  expect_error(c.post("/v1/vehan/locks", lock, "not-a-key-at-all-000000"), 401, "unauthorized", "Authorization");
+  expect_error(c.post("/v1/vehan/locks", lock, kIngest), 403, "forbidden", "Authorization");
+  auto ok = c.post("/v1/vehan/locks", lock, kIndexer);
+  EXPECT_EQ(ok.status, 200) << ok.body;
+  // Ledger reads need a key of any role; the log and the validator are public.
+  expect_error(c.get("/v1/vehan/0x00000000000000000000000000000000000000b1"), 401, "unauthorized", "Authorization");
+  auto read = c.get("/v1/vehan/0x00000000000000000000000000000000000000b1", {{"Authorization", std::string("Bearer ") + kAuditor}});
+  EXPECT_EQ(read.status, 200) << read.body;
+  EXPECT_EQ(read.json()["amount"], "100");
+  EXPECT_EQ(c.get("/v1/log/entries").status, 200);
+}
+
+TEST_F(HttpServerTest, BodyAndHeaderLimits) {
+  start();
+  auto c = client();
+  expect_error(c.post("/v1/devices", std::string(5000, 'x'), kIngest), 413, "body_too_large", "body");
+  auto c2 = client();
+  expect_error(c2.request("GET", "/healthz", {}, {{"X-Padding", std::string(3000, 'a')}}), 431, "headers_too_large", "headers");
+  auto c3 = client();
+  expect_error(c3.raw("NOT HTTP AT ALL\r\n\r\n"), 400, "bad_request", "request");
+}
+
+TEST_F(HttpServerTest, SlowClientIsDropped) {
+  start();
+  auto c = client();
+  // Half a request line, then silence: the read deadline (400 ms here) closes the connection.
+  const HttpReply r = c.raw("GET /healthz HTTP/1.1\r\nHost: x\r\n");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(client().get("/healthz").status, 200);  // and the server still answers others
+}
+
+TEST_F(HttpServerTest, MalformedQueriesAndEmptyLog) {
+  start();
+  auto c = client();
+  expect_error(c.get("/v1/log/proof/inclusion"), 400, "missing_field", "index");
+  expect_error(c.get("/v1/log/proof/inclusion?index=abc"), 400, "invalid_field", "index");
+  expect_error(c.get("/v1/log/proof/inclusion?index=0"), 400, "index_out_of_range", "index");
+  expect_error(c.get("/v1/log/proof/consistency?from=0&to=0"), 400, "invalid_sizes", "from");
+  expect_error(c.get("/v1/log/entries?count=100000"), 400, "invalid_field", "count");
+  auto e = c.get("/v1/log/entries");
+  EXPECT_EQ(e.json()["treeSize"], 0);
+  EXPECT_TRUE(e.json()["entries"].empty());
+  expect_error(c.get("/v1/attestations/0x00"), 503, "not_ready", "");
+}
+
+TEST_F(HttpServerTest, DeviceBindingSignedByTheContributor) {
+  start();
+  auto c = client();
+  const PrivateKey contributor = PrivateKey::from_bytes(keccak256(std::string_view("contributor")).view()).value();
+  const PrivateKey other = PrivateKey::from_bytes(keccak256(std::string_view("other")).view()).value();
+  const PrivateKey device = PrivateKey::from_bytes(keccak256(std::string_view("device")).view()).value();
+  eip712::DeviceBinding b{device.address(), contributor.address(), kNow};
+  const auto domain = reg_->config().domain;
+  auto body = [&](const eip712::DeviceBinding& x, const PrivateKey& signer) {
+    return json{{"typedData", eip712::to_typed_data(x, domain)},
+                {"signature", sign_digest(signer, eip712::digest(x, domain)).hex()}}.dump();
+  };
+  expect_error(c.post("/v1/devices", body(b, other), kIngest), 401, "invalid_binding_signature", "signature");
+  auto first = c.post("/v1/devices", body(b, contributor), kIngest);
+  EXPECT_EQ(first.status, 201) << first.body;
+  EXPECT_EQ(first.json()["device"], device.address().checksummed());
+  EXPECT_EQ(c.post("/v1/devices", body(b, contributor), kIngest).status, 200);  // the same binding, retried
+  eip712::DeviceBinding rebind{device.address(), other.address(), kNow};
+  expect_error(c.post("/v1/devices", body(rebind, other), kIngest), 409, "device_already_bound", "device");
+  json wrong_domain = json::parse(body(b, contributor));
+  wrong_domain["typedData"]["domain"]["chainId"] = 1;
+  expect_error(c.post("/v1/devices", wrong_domain.dump(), kIngest), 400, "domain_mismatch", "typedData.domain.chainId");
+  EXPECT_EQ(*reg_->device_contributor(device.address()), contributor.address());
+}
+
+TEST_F(HttpServerTest, CreditsEligibilityAndClaims) {
+  start();
+  auto c = client();
+  const std::string buyer = "0x00000000000000000000000000000000000000c1";
+  const std::string purchase = json{{"eventId", "tx1:0"}, {"buyer", buyer}, {"hanAmount", "3000000000000000000"}, {"at", kNow}}.dump();
+  auto p = c.post("/v1/credits/purchases", purchase, kIndexer);
+  EXPECT_EQ(p.status, 201) << p.body;
+  EXPECT_EQ(p.json()["credits"], 3);
+  auto replay = c.post("/v1/credits/purchases", purchase, kIndexer);
+  EXPECT_EQ(replay.status, 200);
+  EXPECT_TRUE(replay.json()["replay"].get<bool>());
+  expect_error(c.post("/v1/credits/purchases", json{{"eventId", "tx2:0"}, {"buyer", buyer}, {"hanAmount", 5}, {"at", kNow}}.dump(), kIndexer),
+               400, "invalid_field", "hanAmount");
+  const std::map<std::string, std::string> auth{{"Authorization", std::string("Bearer ") + kAuditor}};
+  auto cr = c.get("/v1/credits/" + buyer, auth);
+  EXPECT_EQ(cr.status, 200) << cr.body;
+  EXPECT_EQ(cr.json()["credits"], 3);
+  EXPECT_EQ(cr.json()["baseCapacity"], 10);
+  auto el = c.get("/v1/eligibility/" + buyer, auth);
+  EXPECT_EQ(el.status, 200);
+  EXPECT_FALSE(el.json()["claimable"].get<bool>());
+  expect_error(c.get("/v1/eligibility/0x12", auth), 400, "invalid_address", "address");
+  expect_error(c.post("/v1/claims", json{{"contributor", buyer}}.dump(), kIngest), 403, "claims_disabled", "");
+  expect_error(c.post("/v1/claims", "{}"), 403, "claims_disabled", "");
+}
+
+TEST_F(HttpServerTest, BoundedQueueAnswers429And503WithRetryAfter) {
+  start(held_backend());
+  // One worker, one waiting slot, two jobs per key.
+  auto run = [this](const char* key, int n) {
+    return std::async(std::launch::async, [this, key, n] { return client().post("/v1/episodes", json{{"n", n}}.dump(), key); });
+  };
+  auto a = run(kIngest, 1);
+  latch_.wait_entered(1);  // job 1 runs
+  auto b = run(kIngest, 2);
+  while (client().get("/metrics").body.find("han_validation_queue_depth 1") == std::string::npos) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));  // job 2 waits
+  }
+  const HttpReply key_full = client().post("/v1/episodes", json{{"n", 3}}.dump(), kIngest);
+  expect_error(key_full, 429, "client_queue_full", "");
+  EXPECT_EQ(key_full.headers.at("Retry-After"), "1");
+  const HttpReply queue_full = client().post("/v1/episodes", json{{"n", 4}}.dump(), kIngest2);
+  expect_error(queue_full, 503, "queue_full", "");
+  EXPECT_TRUE(queue_full.headers.count("Retry-After"));
+  // Reads are served while every worker is busy.
+  EXPECT_EQ(client().get("/v1/log/entries").status, 200);
+  latch_.release();
+  EXPECT_EQ(a.get().json()["n"], 1);
+  EXPECT_EQ(b.get().json()["n"], 2);
+}
+
+TEST_F(HttpServerTest, RateLimitPerKey) {
+  config_.rate_per_s = 0.001;
+  config_.rate_burst = 2;
+  start();
+  auto c = client();
+  const std::map<std::string, std::string> auth{{"Authorization", std::string("Bearer ") + kAuditor}};
+  const std::string path = "/v1/vehan/0x00000000000000000000000000000000000000b1";
+  EXPECT_EQ(c.get(path, auth).status, 200);
+  EXPECT_EQ(c.get(path, auth).status, 200);
+  const HttpReply limited = c.get(path, auth);
+  expect_error(limited, 429, "rate_limited", "");
+  EXPECT_GE(std::stoi(limited.headers.at("Retry-After")), 1);
+  EXPECT_EQ(c.get(path, {{"Authorization", std::string("Bearer ") + kIndexer}}).status, 200);  // another key
+}
+
+TEST_F(HttpServerTest, ShutdownFinishesAdmittedWorkAndRefusesNew) {
+  start(held_backend());
+  auto a = std::async(std::launch::async, [this] { return client().post("/v1/episodes", json{{"n", 7}}.dump(), kIngest); });
+  latch_.wait_entered(1);
+  auto idle = client();
+  ASSERT_EQ(idle.get("/healthz").status, 200);
+  const auto port = server_->port();
+  auto stopping = std::async(std::launch::async, [this] { server_->shutdown(); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // Draining: a request on a kept-alive connection is refused with 503 (or the connection is gone).
+  const HttpReply late = idle.post("/v1/episodes", json{{"n", 8}}.dump(), kIngest);
+  if (late.status != 0) expect_error(late, 503, "shutting_down", "");
+  latch_.release();
+  const HttpReply done = a.get();
+  EXPECT_EQ(done.status, 201);
+  EXPECT_EQ(done.json()["n"], 7);
+  stopping.get();
+  EXPECT_EQ(HttpClient("127.0.0.1", port).get("/healthz").status, 0);  // nothing listens any more
+}
+
+}  // namespace
+}  // namespace han::gateway::http
