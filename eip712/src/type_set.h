@@ -50,6 +50,8 @@ class TypeSet {
 
  private:
   std::map<std::string, std::vector<FieldDef>> structs_;
+  std::map<std::string, std::map<std::string, std::size_t>> field_index_;  // struct → field name → position
+  std::map<std::string, std::set<std::string>> deps_;  // struct → the struct types its fields use, once each
   mutable std::map<std::string, Bytes32> type_hashes_;  // memo: arrays of structs hash the same type often
 };
 

@@ -4,6 +4,7 @@
 #include <boost/multiprecision/cpp_int.hpp>
 
 #include "han/eip712/hash.h"
+#include "han/eip712/json_strict.h"
 #include "han/eip712/typed_data.h"
 
 using namespace han;
@@ -182,4 +183,74 @@ TEST(TypedData, RefusesPathologicalDepth) {
   json value = {{"next", json::array()}};
   for (int i = 0; i < 100; ++i) value = {{"next", json::array({value})}};
   EXPECT_EQ(eip712::hash_struct(types, "N", value).error().code, "too_deep");
+}
+
+// ---- Hostile documents (issue 9, defect 1): bounded type strings and field counts, and work that grows
+// linearly with the input; timings of such inputs in docs/fuzzing.md (bench_hostile_inputs).
+
+namespace {
+
+std::string repeat(const std::string& s, std::size_t n) {
+  std::string out;
+  out.reserve(s.size() * n);
+  for (std::size_t i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+}  // namespace
+
+TEST(TypedDataLimits, HalfAMillionArraySuffixesAreRefusedByLength) {
+  // The probe that took 28 s: `uint256` followed by 500 000 `[]` (1 MB).
+  expect_error(single("uint256" + repeat("[]", 500000), json::array()), "invalid_type", "types.T[0]");
+  expect_error(single("uint256" + repeat("[]", 125), json::array()), "invalid_type", "types.T[0]");  // 257 chars
+}
+
+TEST(TypedDataLimits, DeepArraysWithinTheLengthStillHash) {
+  // 64 levels of `[]` is the deepest value the encoder accepts; the type string stays under the length cap.
+  json v = json::array();
+  for (int i = 0; i < 60; ++i) v = json::array({v});
+  EXPECT_TRUE(eip712::hash_typed_data(single("uint8" + repeat("[]", 61), v)).ok());
+}
+
+TEST(TypedDataLimits, FieldAndStructCountsAreCapped) {
+  json fields = json::array();
+  json message = json::object();
+  for (int i = 0; i < 257; ++i) {
+    fields.push_back({{"name", "f" + std::to_string(i)}, {"type", "uint8"}});
+    message["f" + std::to_string(i)] = 1;
+  }
+  json doc = {{"types", {{"T", fields}}}, {"primaryType", "T"}, {"domain", {{"name", "D"}}}, {"message", message}};
+  expect_error(doc, "too_many_fields", "types.T");
+  fields.erase(fields.size() - 1);
+  message.erase("f256");
+  doc["types"]["T"] = fields;
+  doc["message"] = message;
+  EXPECT_TRUE(eip712::hash_typed_data(doc).ok());
+
+  json types = json::object();
+  for (int i = 0; i < 257; ++i) types["S" + std::to_string(i)] = json::array({{{"name", "x"}, {"type", "uint8"}}});
+  expect_error({{"types", types}, {"primaryType", "S0"}, {"domain", {{"name", "D"}}}, {"message", {{"x", 1}}}},
+               "too_many_types", "types");
+}
+
+TEST(TypedDataLimits, ManyUnknownMessageKeysAreFoundWithoutScanningFields) {
+  // 50 000 keys against a 256-field struct: each key is a map lookup (this was 50 000 × fields compares).
+  json fields = json::array();
+  for (int i = 0; i < 256; ++i) fields.push_back({{"name", "f" + std::to_string(i)}, {"type", "uint8"}});
+  json message = json::object();
+  for (int i = 0; i < 50000; ++i) message["f" + std::to_string(i)] = 1;
+  json doc = {{"types", {{"T", fields}}}, {"primaryType", "T"}, {"domain", {{"name", "D"}}}, {"message", message}};
+  auto r = eip712::hash_typed_data(doc);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, "unknown_field");
+}
+
+TEST(TypedDataLimits, DuplicateKeysInTheTextAreRefused) {
+  const std::string text =
+      R"({"types":{"T":[{"name":"x","type":"uint8"}]},"primaryType":"T","domain":{"name":"D"},)"
+      R"("message":{"x":1,"x":2}})";
+  auto doc = eip712::parse_json_strict(text);
+  ASSERT_FALSE(doc.ok());
+  EXPECT_EQ(doc.error().code, "json_duplicate_key");
+  EXPECT_EQ(doc.error().field, "message.x");
 }
