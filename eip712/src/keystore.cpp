@@ -12,7 +12,11 @@ using detail::WipedBytes;
 using nlohmann::json;
 
 constexpr std::uint64_t kMaxScryptMemory = 1ULL << 30;  // refuse files that would need more than 1 GiB
-constexpr std::uint64_t kMaxPbkdf2Iterations = 10'000'000;
+// CPU: scrypt's work is proportional to n·r·p. geth's standard cost is 2^18·8·1 = 2^21 (about 1 s); allow 8×
+// that and no more, so that a hostile file (n = 2^17, r = 8, p = 2^17 needs hours) is refused at once.
+constexpr std::uint64_t kMaxScryptWork = 1ULL << 24;
+// pbkdf2-hmac-sha256: geth and ethers write c = 262144; allow 8× that (a few seconds at most).
+constexpr std::uint64_t kMaxPbkdf2Iterations = 1ULL << 21;
 
 Error bad(const std::string& field, const std::string& detail) { return make_error("invalid_keystore", detail, field); }
 
@@ -70,7 +74,7 @@ Result<WipedBytes> derive_key(const json& crypto, std::string_view password) {
   if (kdf == "pbkdf2") {
     auto c = uint_at(kp, "c", at);
     if (!c) return c.error();
-    if (*c == 0 || *c > kMaxPbkdf2Iterations) return bad(at + ".c", "pbkdf2 iteration count out of range");
+    if (*c == 0 || *c > kMaxPbkdf2Iterations) return bad(at + ".c", "pbkdf2 iteration count must be in [1, " + std::to_string(kMaxPbkdf2Iterations) + "]");
     if (!kp.contains("prf") || kp["prf"] != "hmac-sha256") return bad(at + ".prf", "only hmac-sha256 is supported");
     if (!detail::pbkdf2_sha256(password, *salt, static_cast<std::uint32_t>(*c), dk)) return bad(at, "pbkdf2 failed");
     return dk;
@@ -116,6 +120,9 @@ Status check_scrypt_params(const ScryptParams& p) {
   if (p.r == 0 || p.p == 0) return make_error("invalid_scrypt_params", "r and p must be positive");
   if (p.n > kMaxScryptMemory / 128 / p.r || std::uint64_t(p.p) * p.r > (1u << 20))
     return make_error("invalid_scrypt_params", "scrypt parameters need more than 1 GiB");
+  if (p.n * p.r > kMaxScryptWork / p.p)  // n·r ≤ 2^23 here, so the product cannot overflow
+    return make_error("invalid_scrypt_params",
+                      "scrypt work n·r·p above " + std::to_string(kMaxScryptWork) + " (8× geth's standard cost)");
   return ok_status();
 }
 

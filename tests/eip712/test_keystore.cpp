@@ -116,3 +116,29 @@ TEST(Keystore, ScryptParamsChecked) {
   EXPECT_FALSE(check_scrypt_params({1024, 0, 1}).ok());
   EXPECT_THROW(encrypt_keystore(PrivateKey::generate(), "x", {1000, 8, 1}), std::invalid_argument);
 }
+
+TEST(Keystore, ScryptAndPbkdf2TotalWorkIsCappedBeforeAnyWork) {
+  // n = 2^17, r = 8, p = 2^17 fits the memory cap but runs for hours: refused at once by n·r·p.
+  EXPECT_FALSE(check_scrypt_params({1u << 17, 8, 1u << 17}).ok());
+  EXPECT_EQ(check_scrypt_params({1u << 17, 8, 1u << 17}).error().code, "invalid_scrypt_params");
+  EXPECT_TRUE(check_scrypt_params({1u << 18, 8, 8}).ok());    // 2^24: the cap itself
+  EXPECT_FALSE(check_scrypt_params({1u << 18, 8, 9}).ok());   // just above
+  EXPECT_TRUE(check_scrypt_params({4096, 8, 6}).ok());        // geth's light cost
+  json ks = json::parse(R"({"crypto":{"cipher":"aes-128-ctr","cipherparams":{"iv":"6087dab2f9fdbbfaddc31a909735c1e6"},
+    "ciphertext":"5318b4d5bcd28de64ee5559e671353e16f075ecae9f99c7a79a38af5f869aa46","kdf":"scrypt",
+    "kdfparams":{"n":131072,"r":8,"p":131072,"dklen":32,
+                 "salt":"ae3cd4e7013836a3df6bd7241b12db061dbe2c6785853cce422d148a624ce0bd"},
+    "mac":"517ead924a9d0dc3124507e3393d175ce3ff7c1e96529c6c555ce9e51205e9b2"},"version":3})");
+  auto r = decrypt_keystore(ks, "testpassword");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, "invalid_keystore");
+  EXPECT_EQ(r.error().field, "crypto.kdfparams");
+  ks["crypto"]["kdf"] = "pbkdf2";
+  ks["crypto"]["kdfparams"] = {{"c", 4294967295ULL}, {"dklen", 32}, {"prf", "hmac-sha256"},
+                               {"salt", "ae3cd4e7013836a3df6bd7241b12db061dbe2c6785853cce422d148a624ce0bd"}};
+  r = decrypt_keystore(ks, "testpassword");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().field, "crypto.kdfparams.c");
+  ks["crypto"]["kdfparams"]["c"] = (1u << 21) + 1;
+  EXPECT_EQ(decrypt_keystore(ks, "testpassword").error().field, "crypto.kdfparams.c");
+}

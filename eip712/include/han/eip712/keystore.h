@@ -17,11 +17,13 @@ struct ScryptParams {
   std::uint32_t p = 1;
 };
 
-/// n a power of two ≥ 2, r and p positive, at most 1 GiB of scrypt memory; else `invalid_scrypt_params`.
+/// n a power of two ≥ 2, r and p positive, at most 1 GiB of scrypt memory and total work n·r·p ≤ 2^24
+/// (8× geth's standard 2^18·8·1); else `invalid_scrypt_params`, before any work is done.
 Status check_scrypt_params(const ScryptParams& params);
 
 /// Decrypts a keystore (reads `crypto` or `Crypto`; kdf scrypt or pbkdf2/hmac-sha256; hex with or without
-/// 0x). Wrong password: `wrong_password` (MAC mismatch); malformed fields, costly KDF parameters or an
+/// 0x). Wrong password: `wrong_password` (MAC mismatch); malformed fields, costly KDF parameters (the scrypt
+/// caps above, a pbkdf2 count above 2^21) or an
 /// `address` that does not match the key: `invalid_keystore` naming the field; another cipher or kdf:
 /// `unsupported_keystore`. The password is used as its UTF-8 bytes (ethers NFKC-normalises first: use ASCII
 /// or NFKC passwords for files shared with ethers). Never puts the password or key in errors.
