@@ -13,7 +13,7 @@ namespace {
 struct HashMotionOptions {
   std::string file;
   std::string format;
-  double fps = 0;
+  std::optional<double> fps;  // given: passed on as is (0, -1 and NaN are refused, not replaced by 30)
   int joints = 29;
   bool json = false;
 };
@@ -27,7 +27,7 @@ void run_hash_motion(const HashMotionOptions& o) {
   }
   han::validator::MotionLimits limits;
   limits.expected_joints = o.joints;
-  auto m = han::validator::read_motion_file(o.file, format, o.fps > 0 ? std::optional<double>(o.fps) : std::nullopt,
+  auto m = han::validator::read_motion_file(o.file, format, o.fps,
                                             limits);
   if (!m) throw ExitError{1, m.error().code + " at " + m.error().field + ": " + m.error().detail};
   const std::string hash = han::validator::episode_hash(*m).hex();

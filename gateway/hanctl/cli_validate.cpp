@@ -19,7 +19,7 @@ namespace hv = han::validator;
 struct ValidateOptions {
   std::string file;
   std::string format;
-  double fps = 0;
+  std::optional<double> fps;  // given: passed on as is (0, -1 and NaN are refused, not replaced by 30)
   std::string robot = "unitree_g1";
   std::string robots_dir = HAN_ROBOTS_DIR;
   std::string config = hv::default_gate_config_path();
@@ -34,7 +34,7 @@ hv::Motion read_input(const ValidateOptions& o, const hv::Robot& robot) {
   hv::MotionLimits limits;
   limits.expected_joints = static_cast<int>(robot.profile.joints.size());
   limits.joint_names = robot.profile.joints;
-  auto m = hv::read_motion_file(o.file, format, o.fps > 0 ? std::optional<double>(o.fps) : std::nullopt, limits);
+  auto m = hv::read_motion_file(o.file, format, o.fps, limits);
   if (!m) throw ExitError{1, "cannot read motion " + o.file + ": " + describe(m.error())};
   return std::move(*m);
 }

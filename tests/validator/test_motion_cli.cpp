@@ -1,6 +1,7 @@
 // hanctl hash-motion, run as a child process: the hash it prints equals the library's, JSON and CSV
 // agree, and unreadable input exits non-zero with the error code on stderr.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -62,6 +63,29 @@ TEST_F(HashMotionCli, BadInputExitsNonZeroNamingThePlace) {
   r = run("--fps 50 " + write("m.json", write_motion_json(validate_motion(m, {}).value())).string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("motion_bad_fps"), std::string::npos) << r.err;
+}
+
+// Issue 9, defects 9 and 12: --fps 0, -1 or nan is an error (it was silently 30), for CSV and JSON; a
+// directory or FIFO is "not a regular file" (it was "above the size limit", or blocked on the FIFO).
+TEST_F(HashMotionCli, FpsAndPathsThatCannotBeAMotion) {
+  const Motion m = validate_motion(testing::synthetic_motion(5), {}).value();
+  const std::string csv = write("m.csv", write_motion_csv(m)).string();
+  const std::string json = write("m.json", write_motion_json(m)).string();
+  for (const char* fps : {"0", "-1", "nan"}) {
+    for (const std::string& file : {csv, json}) {
+      CliRun r = run(std::string("--fps ") + fps + " " + file);
+      EXPECT_NE(r.code, 0) << fps << " " << file;
+      EXPECT_NE(r.err.find("motion_bad_fps"), std::string::npos) << fps << " " << r.err;
+    }
+  }
+  EXPECT_EQ(run("--fps 30 " + json).code, 0);
+  fs::create_directories(dir_ / "folder.json");
+  ASSERT_EQ(::mkfifo((dir_ / "pipe.csv").c_str(), 0600), 0);
+  for (const char* name : {"folder.json", "pipe.csv"}) {
+    CliRun r = run((dir_ / name).string());
+    EXPECT_NE(r.code, 0) << name;
+    EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace

@@ -219,9 +219,7 @@ TEST(MotionIoErrors, JsonNamesTheField) {
   expect_error(with("\"root_quat_wxyz\":[", "\"root_quat_wxyz\":[\"x\","), "motion_column_count",
                "frames[0].root_quat_wxyz");
   expect_error(with("\"joints\":[", "\"joints\":[null,"), "motion_parse_error", "frames[0].joints[0]");
-  const std::string big = with("\"joints\":[", "\"joints\":[1e999,").error().field;
-  EXPECT_EQ(with("\"joints\":[", "\"joints\":[1e999,").error().code, "motion_non_finite");
-  EXPECT_EQ(big, "byte " + std::to_string(text.find("\"joints\":[") + 10));
+  expect_error(with("\"joints\":[", "\"joints\":[1e999,"), "motion_non_finite", "frames[0].joints[0]");
   expect_error(with("\"root_quat_wxyz\":[", "\"root_quat_wxyz\":[0,0,0,0],\"x\":["), "motion_bad_quaternion",
                "frames[0].root_quat_wxyz");
 }

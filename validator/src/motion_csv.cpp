@@ -2,6 +2,7 @@
 // four contact flags as trailing columns (this project's extension).
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "han/validator/motion_io.h"
@@ -11,6 +12,13 @@ namespace {
 
 std::string cell(std::size_t row, std::size_t col) {
   return "row " + std::to_string(row + 1) + ", column " + std::to_string(col + 1);
+}
+
+// from_chars refuses a number beyond a double's range. Overflow (1e999) becomes ±inf (non-finite, refused
+// below); underflow (1e-400) becomes 0 or a subnormal, the value strtod gives, as the JSON reader does.
+double nearest_double(std::string_view tok) {
+  const std::string text(tok);
+  return std::strtod(text.c_str(), nullptr);
 }
 
 // Splits one line into cells (no quoting in this convention) and parses each as a double.
@@ -25,12 +33,10 @@ Status parse_row(std::string_view line, std::size_t row, std::vector<double>& ce
     if (!tok.empty() && tok.front() == '+') tok.remove_prefix(1);
     double v = 0;
     const auto res = std::from_chars(tok.data(), tok.data() + tok.size(), v);
-    if (tok.empty() || res.ec != std::errc{} || res.ptr != tok.data() + tok.size()) {
-      // from_chars reports out-of-range values (1e999) as errors: they are not finite numbers.
-      const bool overflow = res.ec == std::errc::result_out_of_range && res.ptr == tok.data() + tok.size();
-      return make_error(overflow ? "motion_non_finite" : "motion_parse_error",
-                        overflow ? "number out of range" : "not a number", cell(row, cells.size()));
-    }
+    const bool whole = !tok.empty() && res.ptr == tok.data() + tok.size();
+    if (whole && res.ec == std::errc::result_out_of_range) v = nearest_double(tok);
+    if (!whole || (res.ec != std::errc{} && res.ec != std::errc::result_out_of_range))
+      return make_error("motion_parse_error", "not a number", cell(row, cells.size()));
     if (!std::isfinite(v)) return make_error("motion_non_finite", "number is not finite", cell(row, cells.size()));
     cells.push_back(v);
     if (comma == std::string_view::npos) return ok_status();
@@ -80,6 +86,9 @@ Status row_to_frame(const std::vector<double>& c, std::size_t row, std::size_t j
 
 Result<Motion> parse_motion_csv(std::string_view text, double fps, const MotionLimits& limits) {
   if (text.size() > limits.max_bytes) return make_error("motion_too_large", "motion above the size limit");
+  if (!std::isfinite(fps) || fps < limits.min_fps || fps > limits.max_fps)  // before reading any frame
+    return make_error("motion_bad_fps", "fps must be a number in [" + std::to_string(limits.min_fps) + ", " +
+                                            std::to_string(limits.max_fps) + "]", "fps");
   Motion m;
   m.fps = fps;
   std::vector<double> cells;
@@ -109,6 +118,8 @@ Result<Motion> parse_motion_csv(std::string_view text, double fps, const MotionL
                         std::to_string(cells.size()) + " columns, the first row has " + std::to_string(columns),
                         "row " + std::to_string(row + 1));
     }
+    if (static_cast<double>(m.frames.size()) > limits.max_duration_s * fps)  // stop reading what cannot pass
+      return make_error("motion_too_long", "more frames than max_duration_s allows at this fps", "frames");
     MotionFrame f;
     if (auto s = row_to_frame(cells, row, joints, contacts, f); !s) return s.error();
     m.frames.push_back(std::move(f));
