@@ -13,13 +13,16 @@
 //        "contacts": [lh, lt, rh, rt]}             // optional 0/1 (or true/false); all frames or none
 //     ]
 //   }
-// Unknown keys are ignored.
+// Unknown keys are ignored (their values may be any JSON, nested at most 64 deep); a key repeated in one
+// object is an error. The reader is streaming (SAX): memory is the motion itself, not a document tree, and
+// it stops at max_duration_s·max_fps + 1 frames or, with expected_joints set, at the first longer frame.
 //
 // CSV (LAFAN1→G1 convention): no header, one frame per line, comma-separated, `x,y,z,qx,qy,qz,qw` (note
 // xyzw) then the joints; fps is not in the file (30 unless told). Extension: 4 trailing 0/1 columns are
 // the contact flags [lh, lt, rh, rt] (so a row has 7+J or 7+J+4 columns, the same in every row; with
 // MotionLimits::expected_joints = 0 there is no telling, and every column after the 7th is a joint).
-// Blank lines and a trailing newline are ignored; `\r\n` is accepted.
+// Blank lines and a trailing newline are ignored; `\r\n` is accepted. A number below a double's range
+// (1e-400) reads as the nearest double (0 or a subnormal), as in JSON; one above it (1e999) is non-finite.
 //
 // Error codes (Error::code; Error::field names the place):
 //   motion_parse_error      malformed JSON / number, wrong JSON type       field: JSON path or "row R, column C"
@@ -33,7 +36,8 @@
 //   motion_joint_names      joint_names differ from the robot's             field: "joint_names[j]"
 //   motion_too_long         duration (frames−1)/fps above max_duration_s    field: "frames"
 //   motion_too_large        input above max_bytes                           field: ""
-//   motion_io_error         the file cannot be read                         field: the path
+//   motion_io_error         the file cannot be read, or is not a regular file (a directory, FIFO)  field: the path
+//   motion_duplicate_key    a JSON object names the same key twice          field: "fps" / "frames[i].joints"
 // Rows, columns and frame indices in messages: CSV rows and columns 1-based, JSON indices 0-based.
 #pragma once
 
@@ -78,8 +82,9 @@ Result<Motion> parse_motion_csv(std::string_view text, double fps, const MotionL
 Result<Motion> parse_motion(std::string_view text, MotionFormat format, double csv_fps,
                             const MotionLimits& limits);
 
-/// Reads a file. `format` empty: by extension (.csv → csv, anything else json). `fps` is used for CSV
-/// (kCsvDefaultFps when empty); for JSON, when given, it must equal the file's fps (motion_bad_fps).
+/// Reads a regular file (opened without blocking, so a FIFO is refused, not waited on). `format` empty: by
+/// extension (.csv → csv, anything else json). `fps`, when given, must be finite and positive; it is used
+/// for CSV (kCsvDefaultFps when empty); for JSON it must equal the file's fps (motion_bad_fps).
 Result<Motion> read_motion_file(const std::string& path, std::optional<MotionFormat> format,
                                 std::optional<double> fps, const MotionLimits& limits);
 /// "json" / "csv" → MotionFormat; anything else `motion_bad_format`.
