@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "crypto_commands.h"
+#include "han/eip712/json_strict.h"
 #include "han/eip712/keystore.h"
 #include "han/eip712/typed_data.h"
 #include "key_files.h"
@@ -30,15 +31,8 @@ void for_each_stdin_line(F one) {
   std::string line;
   while (std::getline(std::cin, line)) {
     if (line.empty()) continue;
-    json doc;
-    try {
-      doc = json::parse(line);
-    } catch (const json::parse_error&) {
-      std::cout << json{{"error", {{"code", "invalid_json"}, {"field", ""}, {"detail", "line is not JSON"}}}}.dump()
-                << "\n";
-      continue;
-    }
-    std::cout << one(doc).dump() << "\n";
+    auto doc = han::eip712::parse_json_strict(line);  // never throws: 1e999 is an error for this line only
+    std::cout << (doc ? one(*doc) : json{{"error", error_json(doc.error())}}).dump() << "\n";
   }
   std::cout.flush();
 }

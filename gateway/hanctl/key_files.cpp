@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "han/eip712/json_strict.h"
 
 namespace hanctl {
 namespace fs = std::filesystem;
@@ -99,13 +100,9 @@ void require_mode_0600(const fs::path& path) {
 
 han::PrivateKey load_keystore(const fs::path& path, const SecretString& password) {
   require_mode_0600(path);
-  nlohmann::json ks;
-  try {
-    ks = nlohmann::json::parse(read_input(path.string()));
-  } catch (const nlohmann::json::parse_error&) {
-    throw ExitError{2, path.string() + " is not valid JSON"};
-  }
-  auto key = han::eip712::decrypt_keystore(ks, password.view());
+  auto ks = han::eip712::parse_json_strict(read_input(path.string()));
+  if (!ks) throw ExitError{2, path.string() + " is not valid JSON: " + describe(ks.error())};
+  auto key = han::eip712::decrypt_keystore(*ks, password.view());
   if (!key) {
     const auto& e = key.error();
     throw ExitError{2, path.string() + ": " + e.code + (e.field.empty() ? "" : " at " + e.field) + ": " + e.detail};
@@ -139,11 +136,9 @@ std::string read_input(const std::string& file) {
 }
 
 nlohmann::json read_json(const std::string& file) {
-  try {
-    return nlohmann::json::parse(read_input(file));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ExitError{2, (file == "-" ? std::string("stdin") : file) + ": invalid JSON: " + e.what()};
-  }
+  auto doc = han::eip712::parse_json_strict(read_input(file));  // its errors never quote the input
+  if (!doc) throw ExitError{2, (file == "-" ? std::string("stdin") : file) + ": invalid JSON: " + describe(doc.error())};
+  return std::move(*doc);
 }
 
 }  // namespace hanctl

@@ -9,3 +9,8 @@ add_dependencies(hanctl_crypto_tests hanctl)
 han_add_gtest(hanctl_zoo_tests SOURCES test_cli_zoo.cpp LIBS han::validator LABELS fast)
 target_compile_definitions(hanctl_zoo_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(hanctl_zoo_tests hanctl)
+
+# hanctl on hostile JSON (issue 9): --batch isolation, no echo of unparsable input, duplicate keys.
+han_add_gtest(hanctl_hostile_json_tests SOURCES test_cli_hostile_json.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(hanctl_hostile_json_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
+add_dependencies(hanctl_hostile_json_tests hanctl)
