@@ -1,12 +1,17 @@
 // hanctl log root|prove|verify and hanctl db check: the auditor's view of a registry database file.
+#include <charconv>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
+#include "han/registry/proof_document.h"
 #include "han/registry/registry.h"
 
 namespace hanctl {
@@ -41,7 +46,8 @@ json hashes(const std::vector<Bytes32>& v) {
 struct Options {
   std::string db;
   std::optional<std::uint64_t> size, index, from, to;
-  std::string proof_file, root, root1, root2, acked_file;
+  std::string proof_file, root, root1, root2, acked_file, signer;
+  std::vector<std::string> checkpoints;
 };
 
 void print_root(const Options& o) {
@@ -70,40 +76,92 @@ void prove(const Options& o) {
             << "\n";
 }
 
-// Hex fields of the proof document, strictly decoded (wrong lengths are left to the verifier to refuse).
-Bytes hex_field(const json& doc, const std::string& key, const std::string& override_hex) {
-  const std::string text = !override_hex.empty() ? override_hex : doc.value(key, std::string());
-  return take(han::from_hex(text));
+std::string slurp_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ExitError{2, "cannot read " + path};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
-std::vector<Bytes> proof_field(const json& doc) {
-  std::vector<Bytes> out;
-  for (const auto& p : doc.at("proof")) out.push_back(take(han::from_hex(p.get<std::string>())));
-  return out;
+// The roots the auditor trusts, by tree size: --root/--root1/--root2, and signed checkpoints from --signer.
+struct TrustedRoots {
+  std::map<std::uint64_t, Bytes32> by_size;
+  void add(std::uint64_t size, const Bytes32& root, const std::string& from) {
+    auto [it, fresh] = by_size.emplace(size, root);
+    if (!fresh && it->second != root) throw ExitError{2, from + " disagrees with another trusted root for size " +
+                                                          std::to_string(size)};
+  }
+  std::optional<Bytes32> at(std::uint64_t size) const {
+    auto it = by_size.find(size);
+    return it == by_size.end() ? std::nullopt : std::optional<Bytes32>(it->second);
+  }
+};
+
+Bytes32 root_option(const std::string& hex, const char* flag) {
+  auto r = Bytes32::from_hex(hex);
+  if (!r) throw ExitError{2, std::string(flag) + " must be 32 bytes of 0x-hex"};
+  return *r;
+}
+
+TrustedRoots trusted_roots(const Options& o, std::uint64_t size_a, std::uint64_t size_b) {
+  TrustedRoots t;
+  if (!o.root.empty()) t.add(size_a, root_option(o.root, "--root"), "--root");
+  if (!o.root1.empty()) t.add(size_a, root_option(o.root1, "--root1"), "--root1");
+  if (!o.root2.empty()) t.add(size_b, root_option(o.root2, "--root2"), "--root2");
+  if (o.checkpoints.empty()) return t;
+  if (o.signer.empty()) throw ExitError{2, "--checkpoint needs --signer (the oracle address you trust)"};
+  auto signer = han::Address::parse(o.signer);
+  if (!signer) throw ExitError{2, "--signer: " + describe(signer.error())};
+  for (const auto& file : o.checkpoints) {
+    auto cp = han::registry::verify_checkpoint_document(slurp_file(file), *signer);
+    if (!cp) fail(1, cp.error());
+    t.add(cp->tree_size, cp->root, file);
+  }
+  return t;
+}
+
+// A proof only means something against a root the auditor already trusts: never the document's own.
+han::Status verify_doc(const Options& o, const han::registry::InclusionProofDocument& p) {
+  if (!o.root1.empty() || !o.root2.empty()) throw ExitError{2, "an inclusion proof takes --root, not --root1/--root2"};
+  const auto root = trusted_roots(o, p.tree_size, p.tree_size).at(p.tree_size);
+  if (!root)
+    throw ExitError{2, "no trusted root for tree size " + std::to_string(p.tree_size) +
+                           ": give --root, or --checkpoint FILE --signer ADDRESS for that size"};
+  return merkle::verify_inclusion(p.leaf_index, p.tree_size, p.leaf_hash.view(), p.proof, root->view());
+}
+
+han::Status verify_doc(const Options& o, const han::registry::ConsistencyProofDocument& p) {
+  if (!o.root.empty()) throw ExitError{2, "a consistency proof takes --root1/--root2, not --root"};
+  const TrustedRoots t = trusted_roots(o, p.size1, p.size2);
+  const auto root1 = t.at(p.size1), root2 = t.at(p.size2);
+  if (!root1 || !root2)
+    throw ExitError{2, "a consistency proof needs trusted roots for both sizes " + std::to_string(p.size1) + " and " +
+                           std::to_string(p.size2) + ": give --root1 and --root2, or signed --checkpoint files"};
+  return merkle::verify_consistency(p.size1, p.size2, p.proof, root1->view(), root2->view());
 }
 
 void verify(const Options& o) {
-  std::ifstream in(o.proof_file);
-  if (!in) throw ExitError{2, "cannot read " + o.proof_file};
-  json doc;
-  try {
-    doc = json::parse(in);
-    const std::string type = doc.at("type");
-    han::Status s = han::ok_status();
-    if (type == "inclusion") {
-      s = merkle::verify_inclusion(doc.at("leaf_index"), doc.at("tree_size"), hex_field(doc, "leaf_hash", ""),
-                                   proof_field(doc), hex_field(doc, "root", o.root));
-    } else if (type == "consistency") {
-      s = merkle::verify_consistency(doc.at("size1"), doc.at("size2"), proof_field(doc), hex_field(doc, "root1", o.root1),
-                                     hex_field(doc, "root2", o.root2));
-    } else {
-      throw ExitError{2, "unknown proof type '" + type + "'"};
-    }
-    if (!s) fail(1, s.error());
-  } catch (const json::exception& e) {
-    throw ExitError{2, std::string("proof document: ") + e.what()};
-  }
+  auto doc = han::registry::parse_proof_document(slurp_file(o.proof_file));
+  if (!doc) fail(2, doc.error());
+  const han::Status s = std::visit([&](const auto& p) { return verify_doc(o, p); }, *doc);
+  if (!s) fail(1, s.error());
   std::cout << "ok\n";
+}
+
+// "INDEX 0xHASH": a decimal index, one run of blanks, a 32-byte hash, nothing else.
+std::optional<han::registry::AckedAppend> parse_acked_line(std::string_view line) {
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+  while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+  const auto gap = line.find_first_of(" \t");
+  if (gap == std::string_view::npos) return std::nullopt;
+  std::string_view digits = line.substr(0, gap), hash = line.substr(line.find_first_not_of(" \t", gap));
+  std::uint64_t index = 0;
+  auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+  if (ec != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
+  auto h = Bytes32::from_hex(hash);
+  if (!h) return std::nullopt;
+  return han::registry::AckedAppend{index, *h};
 }
 
 std::vector<han::registry::AckedAppend> read_acked(const std::string& path) {
@@ -111,9 +169,15 @@ std::vector<han::registry::AckedAppend> read_acked(const std::string& path) {
   if (path.empty()) return out;
   std::ifstream in(path);
   if (!in) throw ExitError{2, "cannot read " + path};
-  std::uint64_t index = 0;
-  std::string hash;
-  while (in >> index >> hash) out.push_back({index, take(Bytes32::from_hex(hash))});
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    auto acked = parse_acked_line(line);
+    // The line itself is not echoed: it may be anything, and the auditor has the file.
+    if (!acked) throw ExitError{2, path + " line " + std::to_string(n) + ": expected 'INDEX 0xEPISODEHASH'"};
+    out.push_back(*acked);
+  }
+  if (in.bad()) throw ExitError{2, "cannot read " + path};
   return out;
 }
 
@@ -146,9 +210,12 @@ void register_log_commands(CLI::App& app) {
 
   auto* verify_cmd = log->add_subcommand("verify", "Verify a proof document (from `log prove`) against roots");
   verify_cmd->add_option("--proof", opts->proof_file, "Proof JSON file")->required();
-  verify_cmd->add_option("--root", opts->root, "Trusted root for an inclusion proof (default: the document's)");
+  verify_cmd->add_option("--root", opts->root, "Trusted root for an inclusion proof (the document's own is never used)");
   verify_cmd->add_option("--root1", opts->root1, "Trusted old root for a consistency proof");
   verify_cmd->add_option("--root2", opts->root2, "Trusted new root for a consistency proof");
+  verify_cmd->add_option("--checkpoint", opts->checkpoints,
+                         "Signed LogCheckpoint {typedData, signature} giving a trusted root (repeatable)");
+  verify_cmd->add_option("--signer", opts->signer, "Oracle address whose checkpoint signatures you trust");
   verify_cmd->callback([opts] { verify(*opts); });
 
   auto* db = app.add_subcommand("db", "Registry database maintenance");

@@ -66,8 +66,9 @@ TEST_F(CliTest, RootProveVerify) {
   const CliRun cons = hanctl("log prove --db " + db + " --from 7 --to 11");
   ASSERT_EQ(cons.code, 0) << cons.out;
   write("cons.json", cons.out);
-  EXPECT_EQ(hanctl("log verify --proof " + dir.file("cons.json") + " --root1 " + root7).code, 0);
-  EXPECT_EQ(hanctl("log verify --proof " + dir.file("cons.json") + " --root1 " + wrong).code, 1);
+  const std::string root11 = nlohmann::json::parse(cons.out)["root2"];
+  EXPECT_EQ(hanctl("log verify --proof " + dir.file("cons.json") + " --root1 " + root7 + " --root2 " + root11).code, 0);
+  EXPECT_EQ(hanctl("log verify --proof " + dir.file("cons.json") + " --root1 " + wrong + " --root2 " + root11).code, 1);
   EXPECT_NE(hanctl("log prove --db " + db + " --index 11").code, 0);
 }
 
@@ -81,4 +82,92 @@ TEST_F(CliTest, DbCheck) {
   const CliRun broken = hanctl("db check --db " + db);
   EXPECT_EQ(broken.code, 1);
   EXPECT_NE(broken.out.find("log_nodes level 2"), std::string::npos) << broken.out;
+}
+
+// Issue 9, defect 6: the document's own roots prove nothing; sizes and indices must be integers.
+TEST_F(CliTest, VerifyNeedsATrustedRootAndIntegralFields) {
+  const CliRun inc = hanctl("log prove --db " + db + " --index 3 --size 7");
+  ASSERT_EQ(inc.code, 0) << inc.out;
+  write("inc.json", inc.out);
+  const CliRun untrusted = hanctl("log verify --proof " + dir.file("inc.json"));
+  EXPECT_EQ(untrusted.code, 2);
+  EXPECT_NE(untrusted.out.find("no trusted root"), std::string::npos) << untrusted.out;
+  EXPECT_EQ(untrusted.out.find("ok"), std::string::npos);
+
+  nlohmann::json doc = nlohmann::json::parse(inc.out);
+  for (const char* key : {"leaf_index", "tree_size"}) {
+    nlohmann::json bad = doc;
+    bad[key] = bad[key].get<double>() + 0.5;  // 3.5 used to be read as 3
+    write("bad.json", bad.dump());
+    const CliRun r = hanctl("log verify --proof " + dir.file("bad.json") + " --root " + root7);
+    EXPECT_EQ(r.code, 2) << key;
+    EXPECT_NE(r.out.find(std::string("invalid_proof_document (") + key + ")"), std::string::npos) << r.out;
+    bad[key] = -1;
+    write("bad.json", bad.dump());
+    EXPECT_EQ(hanctl("log verify --proof " + dir.file("bad.json") + " --root " + root7).code, 2) << key;
+  }
+  write("dup.json", inc.out.substr(0, inc.out.rfind('}')) + ",\"leaf_index\": 4}");
+  EXPECT_EQ(hanctl("log verify --proof " + dir.file("dup.json") + " --root " + root7).code, 2);
+
+  const CliRun cons = hanctl("log prove --db " + db + " --from 7 --to 11");
+  write("cons.json", cons.out);
+  EXPECT_EQ(hanctl("log verify --proof " + dir.file("cons.json") + " --root1 " + root7).code, 2);
+}
+
+TEST_F(CliTest, VerifyAgainstASignedCheckpoint) {
+  const RegistryConfig cfg = test_config();
+  const auto oracle = key_from_seed("oracle");
+  {
+    auto reg = Registry::open(db, cfg, {5000, false}).value();
+    auto sign = [&](const Bytes32& d) -> Result<std::vector<Signature>> { return std::vector{sign_digest(oracle, d)}; };
+    const auto cp = reg->make_checkpoint(kTge + 100, sign).value();
+    nlohmann::json file = {{"typedData", eip712::to_typed_data(cp.checkpoint, cfg.domain)},
+                           {"signature", cp.signatures.at(0).hex()}};
+    write("cp.json", file.dump());
+    nlohmann::json forged = file;
+    forged["typedData"]["message"]["rootHash"] = root7;  // a root the oracle never signed for size 11
+    write("forged.json", forged.dump());
+  }
+  const CliRun inc = hanctl("log prove --db " + db + " --index 9");
+  ASSERT_EQ(inc.code, 0) << inc.out;
+  write("inc.json", inc.out);
+  const std::string signer = oracle.address().checksummed();
+  const std::string base = "log verify --proof " + dir.file("inc.json") + " --checkpoint ";
+  const CliRun good = hanctl(base + dir.file("cp.json") + " --signer " + signer);
+  EXPECT_EQ(good.code, 0) << good.out;
+  EXPECT_EQ(hanctl(base + dir.file("cp.json")).code, 2);  // no --signer: nothing to trust it by
+  const CliRun other = hanctl(base + dir.file("cp.json") + " --signer " + key_from_seed("x").address().checksummed());
+  EXPECT_EQ(other.code, 1);
+  EXPECT_NE(other.out.find("signer_mismatch"), std::string::npos) << other.out;
+  EXPECT_EQ(hanctl(base + dir.file("forged.json") + " --signer " + signer).code, 1);
+}
+
+// Issue 9, defect 5: an --acked file with a line that does not parse fails the check.
+TEST_F(CliTest, DbCheckRefusesAnUnparsableAckedLine) {
+  auto reg = Registry::open_read_only(db).value();
+  const std::string hash0 = reg->attestation_at(0).value()->attestation.episode_hash.hex();
+  reg.reset();
+  write("acked.txt", "0 " + hash0 + "\n\n");
+  const CliRun ok = hanctl("db check --db " + db + " --acked " + dir.file("acked.txt"));
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  for (const std::string& bad : {"0 " + hash0 + "\nnot-a-line\n", "0 " + hash0 + "\n1 0x1234\n",
+                                "x " + hash0 + "\n", "0 " + hash0 + " extra\n", "-1 " + hash0 + "\n"}) {
+    write("acked.txt", bad);
+    const CliRun r = hanctl("db check --db " + db + " --acked " + dir.file("acked.txt"));
+    EXPECT_EQ(r.code, 2) << bad << r.out;
+    EXPECT_NE(r.out.find("line "), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("all checks passed"), std::string::npos) << r.out;
+  }
+}
+
+// Issue 9, defect 8: a database from a newer release is refused, not checked as if it were ours.
+TEST_F(CliTest, DbCheckRefusesAFutureSchema) {
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA user_version = 99", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  const CliRun r = hanctl("db check --db " + db);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("schema_too_new"), std::string::npos) << r.out;
+  EXPECT_EQ(Registry::open_read_only(db).error().code, "schema_too_new");
 }

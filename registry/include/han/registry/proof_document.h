@@ -1,0 +1,49 @@
+// The auditor's documents: a proof as `hanctl log prove` prints it, and a signed checkpoint as the gateway
+// serves it. Both are read strictly (duplicate keys, non-integral or negative sizes, wrong hash lengths are
+// errors naming the field) and carry no trust of their own: roots come from the caller or from a checkpoint
+// whose signature recovers to a signer the caller trusts.
+//
+// Proof JSON: {"type":"inclusion","leaf_index":I,"tree_size":N,"leaf_hash":"0x…","proof":["0x…",…],
+//              "root":"0x…"?} or {"type":"consistency","size1":M,"size2":N,"proof":[…],"root1"?,"root2"?}.
+// Checkpoint JSON: {"typedData": <LogCheckpoint eth_signTypedData_v4 document>, "signature": "0x…"}.
+// Error codes: the json_strict.h codes, invalid_proof_document, invalid_checkpoint, signer_mismatch.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "han/eip712/bytes.h"
+#include "han/eip712/secp256k1.h"
+
+namespace han::registry {
+
+struct InclusionProofDocument {
+  std::uint64_t leaf_index = 0;
+  std::uint64_t tree_size = 0;
+  Bytes32 leaf_hash;
+  std::vector<Bytes> proof;
+};
+
+struct ConsistencyProofDocument {
+  std::uint64_t size1 = 0;
+  std::uint64_t size2 = 0;
+  std::vector<Bytes> proof;
+};
+
+using ProofDocument = std::variant<InclusionProofDocument, ConsistencyProofDocument>;
+
+/// Parses a proof document. Its own roots, if present, are ignored: they prove nothing.
+Result<ProofDocument> parse_proof_document(std::string_view text);
+
+struct TrustedRoot {
+  std::uint64_t tree_size = 0;
+  Bytes32 root;
+};
+
+/// Reads a signed LogCheckpoint document and returns its (tree size, root) only when its signature
+/// recovers to `signer`.
+Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Address& signer);
+
+}  // namespace han::registry

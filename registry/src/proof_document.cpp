@@ -1,0 +1,134 @@
+#include "han/registry/proof_document.h"
+
+#include <nlohmann/json.hpp>
+
+#include "han/eip712/json_strict.h"
+#include "han/eip712/oracle_types.h"
+#include "han/eip712/uint256.h"
+
+namespace han::registry {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kMaxProofHashes = 128;  // two 64-level paths: more than any tree can need
+
+Error bad(const std::string& field, const std::string& detail) {
+  return make_error("invalid_proof_document", detail, field);
+}
+
+// A size or index must be a JSON integer ≥ 0: 1.5 or -1 must not be truncated or wrapped into another index.
+Result<std::uint64_t> count_at(const json& doc, const char* key) {
+  if (!doc.contains(key)) return bad(key, "missing");
+  const json& v = doc[key];
+  if (!v.is_number_unsigned()) return bad(key, "expected a non-negative integer");
+  return v.get<std::uint64_t>();
+}
+
+Result<Bytes32> hash_at(const json& v, const std::string& field) {
+  if (!v.is_string()) return bad(field, "expected a 0x-hex hash");
+  auto h = Bytes32::from_hex(v.get_ref<const std::string&>());
+  if (!h) return bad(field, "expected 32 bytes of 0x-hex");
+  return h;
+}
+
+Result<std::vector<Bytes>> proof_at(const json& doc) {
+  if (!doc.contains("proof") || !doc["proof"].is_array()) return bad("proof", "expected an array of hashes");
+  const json& list = doc["proof"];
+  if (list.size() > kMaxProofHashes) return bad("proof", "too many hashes");
+  std::vector<Bytes> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    auto h = hash_at(list[i], "proof[" + std::to_string(i) + "]");
+    if (!h) return h.error();
+    out.emplace_back(h->bytes.begin(), h->bytes.end());
+  }
+  return out;
+}
+
+Result<ProofDocument> inclusion(const json& doc) {
+  auto index = count_at(doc, "leaf_index");
+  auto size = count_at(doc, "tree_size");
+  if (!index) return index.error();
+  if (!size) return size.error();
+  auto leaf = hash_at(doc.contains("leaf_hash") ? doc["leaf_hash"] : json(), "leaf_hash");
+  if (!leaf) return leaf.error();
+  auto proof = proof_at(doc);
+  if (!proof) return proof.error();
+  return ProofDocument{InclusionProofDocument{*index, *size, *leaf, std::move(*proof)}};
+}
+
+Result<ProofDocument> consistency(const json& doc) {
+  auto size1 = count_at(doc, "size1");
+  auto size2 = count_at(doc, "size2");
+  if (!size1) return size1.error();
+  if (!size2) return size2.error();
+  auto proof = proof_at(doc);
+  if (!proof) return proof.error();
+  return ProofDocument{ConsistencyProofDocument{*size1, *size2, std::move(*proof)}};
+}
+
+// The domain the checkpoint names; the signature (checked against a trusted signer) vouches for it.
+Result<eip712::Domain> domain_of(const json& doc) {
+  const json& d = doc.contains("domain") ? doc["domain"] : json();
+  auto fail = [](const char* f) { return make_error("invalid_checkpoint", "domain field missing or malformed", f); };
+  if (!d.is_object() || !d.contains("name") || !d["name"].is_string()) return fail("typedData.domain.name");
+  if (!d.contains("version") || !d["version"].is_string()) return fail("typedData.domain.version");
+  eip712::Domain out;
+  out.name = d["name"].get<std::string>();
+  out.version = d["version"].get<std::string>();
+  const json& chain = d.contains("chainId") ? d["chainId"] : json();
+  if (chain.is_number_unsigned()) {
+    out.chain_id = chain.get<std::uint64_t>();
+  } else {
+    if (!chain.is_string()) return fail("typedData.domain.chainId");
+    auto parsed = parse_uint256_decimal(chain.get<std::string>());
+    if (!parsed) return fail("typedData.domain.chainId");
+    out.chain_id = *parsed;
+  }
+  const json& contract = d.contains("verifyingContract") ? d["verifyingContract"] : json();
+  auto address = contract.is_string() ? Address::parse(contract.get<std::string>()) : Result<Address>(Error{});
+  if (!address) return fail("typedData.domain.verifyingContract");
+  out.verifying_contract = *address;
+  return out;
+}
+
+}  // namespace
+
+Result<ProofDocument> parse_proof_document(std::string_view text) {
+  auto doc = eip712::parse_json_strict(text);
+  if (!doc) return doc.error();
+  if (!doc->is_object() || !doc->contains("type") || !(*doc)["type"].is_string())
+    return bad("type", "expected \"inclusion\" or \"consistency\"");
+  const std::string& type = (*doc)["type"].get_ref<const std::string&>();
+  if (type == "inclusion") return inclusion(*doc);
+  if (type == "consistency") return consistency(*doc);
+  return bad("type", "expected \"inclusion\" or \"consistency\"");
+}
+
+Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Address& signer) {
+  auto doc = eip712::parse_json_strict(text);
+  if (!doc) return doc.error();
+  if (!doc->is_object() || !doc->contains("typedData") || !doc->contains("signature") ||
+      !(*doc)["signature"].is_string())
+    return make_error("invalid_checkpoint", "expected {\"typedData\", \"signature\"}", "");
+  const json& typed = (*doc)["typedData"];
+  if (!typed.is_object()) return make_error("invalid_checkpoint", "typedData must be an object", "typedData");
+  auto domain = domain_of(typed);
+  if (!domain) return domain.error();
+  auto checkpoint = eip712::log_checkpoint_from_typed_data(typed, *domain);
+  if (!checkpoint) {
+    Error e = checkpoint.error();
+    e.field = "typedData." + e.field;
+    return e;
+  }
+  auto sig = Signature::from_hex((*doc)["signature"].get<std::string>());
+  if (!sig) return make_error("invalid_checkpoint", "malformed signature", "signature");
+  auto recovered = recover_signer(eip712::digest(*checkpoint, *domain), *sig);
+  if (!recovered) return make_error("invalid_checkpoint", recovered.error().detail, "signature");
+  if (*recovered != signer)
+    return make_error("signer_mismatch", "checkpoint signed by " + recovered->checksummed() + ", not the trusted signer",
+                      "signature");
+  return TrustedRoot{checkpoint->tree_size, checkpoint->root_hash};
+}
+
+}  // namespace han::registry
