@@ -131,4 +131,19 @@ Status migrate(sql::Db& db) {
   return ok_status();
 }
 
+Status check_schema_version(sql::Db& db) {
+  try {
+    const int current = user_version(db);
+    if (current > kSchemaVersion)
+      return make_error("schema_too_new", "database schema " + std::to_string(current) + " is newer than " +
+                                              std::to_string(kSchemaVersion) + ": use the release that wrote it");
+    if (current < kSchemaVersion)
+      return make_error("not_a_registry", "database schema " + std::to_string(current) + " is not a registry's " +
+                                              std::to_string(kSchemaVersion));
+  } catch (const sql::DbFailure& failure) {
+    return failure.error;
+  }
+  return ok_status();
+}
+
 }  // namespace han::registry

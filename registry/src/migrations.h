@@ -10,4 +10,8 @@ inline constexpr int kSchemaVersion = 1;
 /// Brings the schema to kSchemaVersion. Refuses (`schema_too_new`) a database from a newer release.
 Status migrate(sql::Db& db);
 
+/// For readers that must not migrate: `schema_too_new` for a newer release's database, `not_a_registry`
+/// for an older or empty one.
+Status check_schema_version(sql::Db& db);
+
 }  // namespace han::registry

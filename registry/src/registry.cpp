@@ -90,6 +90,7 @@ Result<std::unique_ptr<Registry>> Registry::open(const std::string& path, const 
 Result<std::unique_ptr<Registry>> Registry::open_read_only(const std::string& path, const OpenOptions& options) {
   auto db = sql::Db::open(path, db_options(options, true));
   if (!db) return db.error();
+  if (auto v = check_schema_version(**db); !v) return v.error();
   Result<eip712::Domain> domain = make_error("db_error", "unreachable");
   try {
     domain = load_domain(**db);

@@ -1,5 +1,7 @@
 #include "sqlite.h"
 
+#include <unistd.h>
+
 #include <string>
 
 namespace han::registry::sql {
@@ -72,16 +74,65 @@ Address Stmt::addr(int col) const {
   return Address::from_span(b);
 }
 
-Result<std::unique_ptr<Db>> Db::open(const std::string& path, const Options& options) {
+namespace {
+
+// `file:` URI for a path: percent-encode what a URI gives meaning to.
+std::string file_uri(const std::string& path, const char* query) {
+  std::string out = "file:";
+  for (unsigned char c : path) {
+    if (c == '%' || c == '?' || c == '#' || c < 0x20 || c >= 0x7f) {
+      static const char* kHex = "0123456789ABCDEF";
+      out += '%';
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "?" + query;
+}
+
+Result<sqlite3*> open_raw(const std::string& name, int flags) {
   sqlite3* raw = nullptr;
-  const int flags = (options.read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE)) |
-                    SQLITE_OPEN_NOMUTEX;
-  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
-  if (rc != SQLITE_OK) {
-    Error e = sqlite_error(rc, "open " + path, raw);
-    sqlite3_close(raw);
+  const int rc = sqlite3_open_v2(name.c_str(), &raw, flags, nullptr);
+  if (rc == SQLITE_OK) return raw;
+  Error e = sqlite_error(rc, "open", raw);
+  sqlite3_close(raw);
+  return e;
+}
+
+// A read-only open reads the schema once so that failing to reach the file shows here, not on first use.
+bool readable(sqlite3* raw) { return sqlite3_exec(raw, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) == SQLITE_OK; }
+
+// A WAL database read in a read-only place (a mounted backup, an auditor's copy) cannot get the -shm file
+// that WAL readers need. When there is no -wal file either, no connection has the database open and every
+// commit is in the main file, so it can be read as immutable (no locks, no -shm). With a -wal file present,
+// immutable would ignore its commits: then the error stands.
+Result<sqlite3*> open_read_only_raw(const std::string& path) {
+  constexpr int kFlags = SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_URI;
+  auto raw = open_raw(file_uri(path, "mode=ro"), kFlags);
+  if (!raw || readable(*raw)) return raw;
+  Error e = sqlite_error(sqlite3_errcode(*raw), "open", *raw);
+  sqlite3_close(*raw);
+  if (::access((path + "-wal").c_str(), F_OK) == 0 || ::access(path.c_str(), R_OK) != 0) return e;
+  auto immutable = open_raw(file_uri(path, "immutable=1"), kFlags);
+  if (!immutable || readable(*immutable)) return immutable;
+  e = sqlite_error(sqlite3_errcode(*immutable), "open", *immutable);
+  sqlite3_close(*immutable);
+  return e;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Db>> Db::open(const std::string& path, const Options& options) {
+  auto opened = options.read_only ? open_read_only_raw(path)
+                                  : open_raw(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX);
+  if (!opened) {
+    Error e = opened.error();
+    e.detail = "open " + path + ": " + e.detail;
     return e;
   }
+  sqlite3* raw = *opened;
   std::unique_ptr<Db> db(new Db(raw));
   sqlite3_extended_result_codes(raw, 1);
   sqlite3_busy_timeout(raw, options.busy_timeout_ms);

@@ -2,7 +2,7 @@
 han_add_gtest(registry_merkle_tests SOURCES test_merkle_vectors.cpp test_merkle_property.cpp
               LIBS han::registry nlohmann_json::nlohmann_json)
 han_add_gtest(registry_store_tests SOURCES test_registry_log.cpp test_vehan.cpp test_credits.cpp
-              test_devices_keys_claims.cpp test_integrity.cpp test_concurrency.cpp
+              test_devices_keys_claims.cpp test_integrity.cpp test_concurrency.cpp test_read_only.cpp
               LIBS han::registry SQLite::SQLite3)
 
 # The crash test drives a separate writer process that it kills with SIGKILL.
