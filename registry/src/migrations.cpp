@@ -98,7 +98,28 @@ CREATE TABLE api_keys(
   revoked INTEGER NOT NULL DEFAULT 0) WITHOUT ROWID;
 )sql";
 
-constexpr const char* kMigrations[] = {kV1};
+// ---- chain (issue 8): version 2, the publisher's state and the chain indexer's cursors ----
+// One publication per checkpoint tree size; every signed transaction (the first and each fee-bumped
+// replacement, all with the publication's nonce) is recorded before it is sent, so a restart re-finds it.
+constexpr const char* kV2Chain = R"sql(
+CREATE TABLE publications(
+  tree_size INTEGER PRIMARY KEY, digest BLOB NOT NULL CHECK(length(digest) = 32),
+  sender BLOB NOT NULL CHECK(length(sender) = 20), nonce INTEGER NOT NULL,
+  status TEXT NOT NULL CHECK(status IN ('pending', 'mined', 'confirmed', 'reverted')),
+  tx_hash BLOB, block_number INTEGER, created_at INTEGER NOT NULL, updated_at INTEGER NOT NULL,
+  UNIQUE(sender, nonce));
+CREATE TABLE publication_attempts(
+  id INTEGER PRIMARY KEY, tx_hash BLOB NOT NULL UNIQUE CHECK(length(tx_hash) = 32),
+  tree_size INTEGER NOT NULL REFERENCES publications(tree_size), raw BLOB NOT NULL,
+  max_fee TEXT NOT NULL, priority_fee TEXT NOT NULL, created_at INTEGER NOT NULL);
+CREATE INDEX publication_attempts_by_size ON publication_attempts(tree_size, id);
+CREATE TABLE sender_nonces(sender BLOB PRIMARY KEY CHECK(length(sender) = 20), next_nonce INTEGER NOT NULL)
+  WITHOUT ROWID;
+CREATE TABLE chain_cursors(name TEXT PRIMARY KEY, next_block INTEGER NOT NULL) WITHOUT ROWID;
+)sql";
+// ---- end chain ----
+
+constexpr const char* kMigrations[] = {kV1, kV2Chain};
 
 int user_version(sql::Db& db) {
   auto& st = db.q("PRAGMA user_version");

@@ -9,4 +9,16 @@ else()
   add_test(NAME contracts_abi_current
            COMMAND sh -c "echo 'contracts_abi_current: FAILED: node is not installed (run scripts/setup.sh)' >&2; exit 1")
 endif()
-set_tests_properties(contracts_abi_current PROPERTIES LABELS "node;fast" TIMEOUT 120)
+set_tests_properties(contracts_abi_current PROPERTIES LABELS "node;slow" TIMEOUT 300)
+
+# The contracts on a real local EVM (hardhat node on a free loopback port), driven by han::chain. One CTest
+# test for the whole suite, so that one node serves every case.
+function(han_add_chain_test name)
+  add_executable(${name} ${ARGN} hardhat_node.cpp)
+  target_link_libraries(${name} PRIVATE han::chain han::registry GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/registry ${CMAKE_SOURCE_DIR}/tests/common)
+  target_compile_definitions(${name} PRIVATE HAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "node;slow" TIMEOUT 600)
+endfunction()
+han_add_chain_test(chain_e2e_tests test_chain_e2e.cpp)

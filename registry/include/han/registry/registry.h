@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "han/registry/config.h"
+#include "han/registry/publications.h"
 #include "han/registry/records.h"
 
 namespace han::registry {
@@ -102,6 +103,24 @@ class Registry {
   Status revoke_api_key(const std::string& key_id);
   /// The role of a presented key (constant-time compare), or `unauthorized`.
   Result<Role> authenticate(std::string_view secret) const;
+
+  // --- On-chain publication of checkpoints and the chain indexer (issue 8; see publications.h) ---
+  /// Records a new publication with its first attempt and sets the sender's next nonce past it, in one
+  /// transaction, before anything is sent. `publication_exists` when the tree size already has one.
+  Status begin_publication(const Publication& publication);
+  /// Adds a replacement transaction (same nonce, higher fees) before it is sent.
+  Status add_publication_attempt(std::uint64_t tree_size, const PublicationAttempt& attempt);
+  /// Moves a publication to `status`, naming the mined attempt (`unknown_publication` if none).
+  Status set_publication_status(std::uint64_t tree_size, PublicationStatus status, std::optional<Bytes32> tx_hash,
+                                std::optional<std::uint64_t> block_number, std::uint64_t at);
+  Result<std::optional<Publication>> publication(std::uint64_t tree_size) const;
+  /// Every publication not yet confirmed or reverted, oldest tree size first.
+  Result<std::vector<Publication>> unfinished_publications() const;
+  /// The nonce the publisher uses next for `sender` (nullopt: never used).
+  Result<std::optional<std::uint64_t>> next_nonce(const Address& sender) const;
+  /// The first block the named chain reader has not read yet (0 when new).
+  Result<std::uint64_t> chain_cursor(std::string_view name) const;
+  Status set_chain_cursor(std::string_view name, std::uint64_t next_block);
 
   struct Impl;
 
