@@ -17,6 +17,10 @@ void register_log_commands(CLI::App& app);
 void register_motion_commands(CLI::App& app);
 /// validate (cli_validate.cpp).
 void register_validate_commands(CLI::App& app);
+/// chain publish|status: checkpoint anchoring on ProofRegistry (cli_chain.cpp).
+void register_chain_commands(CLI::App& app);
+/// audit: reconcile a registry with the oracle set and on-chain anchors (cli_audit.cpp).
+void register_audit_commands(CLI::App& app);
 /// zoo: writes the labelled motion zoo (cli_zoo.cpp).
 void register_zoo_commands(CLI::App& app);
 

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -75,6 +79,36 @@ inline chain::Receipt transact_sig(chain::RpcClient& rpc, const PrivateKey& key,
   auto receipt = chain::send_and_wait(rpc, key, {to, f.encode_call(args).value(), 0});
   EXPECT_TRUE(receipt.ok()) << signature << ": " << (receipt.ok() ? "" : receipt.error().detail);
   return receipt.ok() ? *receipt : chain::Receipt{};
+}
+
+/// Starts `args` as a child process with stdout and stderr into `out_file`.
+inline pid_t spawn(const std::vector<std::string>& args, const std::string& out_file) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    FILE* f = std::fopen(out_file.c_str(), "w");
+    if (f) {
+      dup2(fileno(f), 1);
+      dup2(fileno(f), 2);
+    }
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+/// The exit code, or 128 + signal.
+inline int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 inline abi::AbiValue uint_v(std::uint64_t v) { return abi::AbiValue::integer(abi::Int(v)); }

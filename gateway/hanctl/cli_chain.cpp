@@ -1,0 +1,129 @@
+// hanctl chain publish|status: anchors the registry's newest LogCheckpoint on ProofRegistry (issue 8) and
+// shows what the publisher has recorded. A thin shell over han::chain::Publisher: every transaction is
+// recorded in the registry before it is sent, so running `publish` again after a crash resumes, never
+// repeats. There is no claim command: no code path builds a claim transaction.
+#include <chrono>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "han/chain/publisher.h"
+#include "key_files.h"
+
+namespace hanctl {
+namespace {
+
+using nlohmann::json;
+using han::registry::Registry;
+
+template <typename T>
+T take(han::Result<T> r, int code = 1) {
+  if (!r) throw ExitError{code, describe(r.error())};
+  return std::move(r).value();
+}
+
+struct ChainOptions {
+  std::string db, rpc, keystore, password_file;
+  std::vector<std::string> oracle_keystores, oracle_password_files;
+  std::uint64_t confirmations = 2;
+  unsigned timeout_s = 120, resend_after_s = 30;
+};
+
+std::uint64_t unix_now() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+// The registry as it was created: its recorded domain (the ledgers are not touched here).
+std::unique_ptr<Registry> open_registry(const std::string& path) {
+  const auto domain = take(Registry::open_read_only(path), 2)->config().domain;
+  han::registry::RegistryConfig config;
+  config.domain = domain;
+  return take(Registry::open(path, config), 2);
+}
+
+json publication_json(const han::registry::Publication& p) {
+  json attempts = json::array();
+  for (const auto& a : p.attempts)
+    attempts.push_back({{"tx_hash", a.tx_hash.hex()}, {"max_fee_per_gas", han::to_decimal(a.max_fee)},
+                        {"max_priority_fee_per_gas", han::to_decimal(a.priority_fee)}, {"created_at", a.created_at}});
+  return {{"tree_size", p.tree_size},
+          {"digest", p.digest.hex()},
+          {"sender", p.sender.checksummed()},
+          {"nonce", p.nonce},
+          {"status", std::string(han::registry::publication_status_name(p.status))},
+          {"tx_hash", p.tx_hash ? json(p.tx_hash->hex()) : json(nullptr)},
+          {"block_number", p.block_number ? json(*p.block_number) : json(nullptr)},
+          {"attempts", attempts}};
+}
+
+void publish(const ChainOptions& o) {
+  if (o.oracle_keystores.size() != o.oracle_password_files.size() || o.oracle_keystores.empty())
+    throw ExitError{2, "give one --oracle-password-file per --oracle-keystore (at least one)"};
+  auto reg = open_registry(o.db);
+  auto rpc = take(han::chain::RpcClient::connect(o.rpc), 2);
+  const auto sender = load_keystore(o.keystore, read_password_file(o.password_file));
+  std::vector<han::PrivateKey> oracles;
+  for (std::size_t i = 0; i < o.oracle_keystores.size(); ++i)
+    oracles.push_back(load_keystore(o.oracle_keystores[i], read_password_file(o.oracle_password_files[i])));
+
+  han::chain::PublisherConfig pc;
+  pc.confirmations = o.confirmations;
+  pc.resend_after = std::chrono::seconds(o.resend_after_s);
+  auto publisher = take(han::chain::Publisher::create(*reg, rpc, sender, pc));
+  if (auto s = publisher.resume(unix_now()); !s) throw ExitError{1, describe(s.error())};  // after a crash
+
+  const auto checkpoint = take(reg->make_checkpoint(unix_now(), [&](const han::Bytes32& digest) {
+    std::vector<han::Signature> sigs;
+    for (const auto& k : oracles) sigs.push_back(han::sign_digest(k, digest));
+    return han::Result<std::vector<han::Signature>>(sigs);
+  }));
+  const std::uint64_t size = checkpoint.checkpoint.tree_size;
+  std::cerr << "chain publish: checkpoint " << size << " root " << checkpoint.checkpoint.root_hash.hex() << "\n";
+  take(publisher.publish(checkpoint, unix_now()));
+  take(publisher.wait_final(size, std::chrono::seconds(o.timeout_s)));
+  const auto p = take(reg->publication(size)).value();
+  std::cout << publication_json(p).dump(2) << "\n";
+  if (p.status != han::registry::PublicationStatus::confirmed)
+    throw ExitError{1, "checkpoint " + std::to_string(size) + " reverted on chain (transaction " + p.tx_hash->hex() + ")"};
+}
+
+void status(const ChainOptions& o) {
+  auto reg = take(Registry::open_read_only(o.db), 2);
+  json out = json::array();
+  for (const auto& cp : take(reg->checkpoints())) {
+    if (auto p = take(reg->publication(cp.checkpoint.tree_size))) out.push_back(publication_json(*p));
+  }
+  std::cout << out.dump(2) << "\n";
+}
+
+}  // namespace
+
+void register_chain_commands(CLI::App& app) {
+  auto opts = std::make_shared<ChainOptions>();
+  auto* chain = app.add_subcommand("chain", "On-chain anchoring of log checkpoints (ProofRegistry)");
+  chain->require_subcommand(1);
+
+  auto* pub = chain->add_subcommand(
+      "publish", "Sign the current tree's checkpoint with the oracle key(s) and anchor it; resumes after a crash");
+  pub->add_option("--db", opts->db, "Registry database file")->required();
+  pub->add_option("--rpc", opts->rpc, "JSON-RPC URL of the chain node (http://HOST:PORT)")->required();
+  pub->add_option("--keystore", opts->keystore, "Keystore of the account that pays for the transaction")->required();
+  pub->add_option("--password-file", opts->password_file, "Its password file")->required();
+  pub->add_option("--oracle-keystore", opts->oracle_keystores, "Oracle keystore (repeat for m of n)")->required();
+  pub->add_option("--oracle-password-file", opts->oracle_password_files, "Password file of each oracle keystore")
+      ->required();
+  pub->add_option("--confirmations", opts->confirmations, "Blocks deep before confirmed (1 = mined)")
+      ->capture_default_str();
+  pub->add_option("--timeout", opts->timeout_s, "Seconds to wait for confirmation")->capture_default_str();
+  pub->add_option("--resend-after", opts->resend_after_s, "Seconds without a receipt before a fee-bumped replacement")
+      ->capture_default_str();
+  pub->callback([opts] { publish(*opts); });
+
+  auto* st = chain->add_subcommand("status", "Print the recorded publications (pending / mined / confirmed)");
+  st->add_option("--db", opts->db, "Registry database file")->required();
+  st->callback([opts] { status(*opts); });
+}
+
+}  // namespace hanctl
