@@ -6,6 +6,7 @@
 #include "han/validator/contact_dynamics.h"
 #include "han/validator/resample.h"
 #include "tracker_centroidal.h"
+#include "tracker_smooth.h"
 
 namespace han::validator {
 namespace {
@@ -55,13 +56,8 @@ void ground_reference(const mjModel* m, const ContactLayout& cl, int root_z_adr,
     const double w = static_cast<double>(k - a) / (b - a);
     shift[static_cast<std::size_t>(k)] = (1 - w) * shift[static_cast<std::size_t>(a)] + w * shift[static_cast<std::size_t>(b)];
   }
-  std::vector<double> prefix(static_cast<std::size_t>(n) + 1, 0.0);
-  for (int k = 0; k < n; ++k) prefix[static_cast<std::size_t>(k) + 1] = prefix[static_cast<std::size_t>(k)] + shift[static_cast<std::size_t>(k)];
-  for (int k = 0; k < n; ++k) {
-    const int lo = std::max(0, k - window), hi = std::min(n - 1, k + window);
-    const double mean = (prefix[static_cast<std::size_t>(hi) + 1] - prefix[static_cast<std::size_t>(lo)]) / (hi - lo + 1);
-    ref.qpos[static_cast<std::size_t>(k) * m->nq + root_z_adr] += mean;
-  }
+  moving_average_rows(shift, 1, window);
+  for (int k = 0; k < n; ++k) ref.qpos[static_cast<std::size_t>(k) * m->nq + root_z_adr] += shift[static_cast<std::size_t>(k)];
 }
 
 // The residual base wrench of the inverse dynamics (force at the root origin, torque in the root frame:
@@ -117,7 +113,8 @@ void fill_com(const mjModel* m, TrackingReference& ref, mjData* d) {
 }  // namespace
 
 Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjModel* m, const Motion& motion,
-                                                   const Stage1Result& stage1, const Stage1Config& s1config) {
+                                                   const Stage1Result& stage1, const Stage1Config& s1config,
+                                                   double accel_smoothing_s) {
   auto layout = qpos_layout(robot);
   if (!layout) return layout.error();
   auto traj = resample(motion, *layout, m, 1.0 / m->opt.timestep);
@@ -136,6 +133,7 @@ Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjM
   DataPtr d = make_data(m);
   ground_reference(m, *cl, layout->root_qpos_adr + 2, s1config.floor_penetration_tolerance_m, static_cast<int>(std::lround(0.05 / ref.dt)), ref,
                    d.get());
+  moving_average_rows(ref.qacc, ref.nv, static_cast<int>(std::lround(accel_smoothing_s / ref.dt)));
   fill_dynamics(robot, m, *layout, *cl, s1config, ref, d.get());
   fill_com(m, ref, d.get());
   return ref;

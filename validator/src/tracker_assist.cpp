@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tracker_smooth.h"
+
 
 namespace han::validator {
 namespace {
@@ -27,14 +29,24 @@ void RootAssist::reset(const mjModel* m, const Robot& robot, const TrackerConfig
   const int jnt = m->body_jntadr[robot.root_body_id];
   root_qadr_ = m->jnt_qposadr[jnt];
     weight_ = mass_of(m) * gravity_of(m);
+  const int half = static_cast<int>(std::lround(c.reference_smoothing_s / ref.dt));
+  com_ = ref.com;
+  com_vel_ = ref.com_vel;
+  ang_vel_ = ref.ang_vel;
+  residual_ = ref.residual;
+  moving_average_rows(com_, 3, half);
+  moving_average_rows(com_vel_, 3, half);
+  moving_average_rows(ang_vel_, 3, half);
+  moving_average_rows(residual_, 6, half);
 }
 
 AssistWrench RootAssist::pd(const mjData* d, int i, const Centroidal& c) const {
   AssistWrench w;
   double* f = w.force.data();
   double dv[3];
-  mju_sub3(f, ref_->com_at(i), c.com.data());
-  mju_sub3(dv, ref_->com_vel_at(i), c.com_vel.data());
+  const auto row = static_cast<std::size_t>(i);
+  mju_sub3(f, com_.data() + 3 * row, c.com.data());
+  mju_sub3(dv, com_vel_.data() + 3 * row, c.com_vel.data());
   const double gain = beyond_band(f, c_.assist_deadband_m) * c.mass;
   mju_scl3(f, f, c_.com_kp * gain);
   mju_addToScl3(f, dv, c_.com_kd * gain);
@@ -45,7 +57,7 @@ AssistWrench RootAssist::pd(const mjData* d, int i, const Centroidal& c) const {
   mju_negQuat(qinv, qs + 3);
   mju_mulQuat(qerr, qr + 3, qinv);
   mju_quat2Vel(rotvec, qerr, 1.0);
-  mju_sub3(acc, ref_->ang_vel_at(i), c.ang_vel.data());
+  mju_sub3(acc, ang_vel_.data() + 3 * row, c.ang_vel.data());
   const double rot_gain = beyond_band(rotvec, c_.assist_deadband_rad);
   mju_scl3(acc, acc, c_.rot_kd * rot_gain);
   mju_addToScl3(acc, rotvec, c_.rot_kp * rot_gain);
@@ -58,7 +70,8 @@ void RootAssist::update(int i, const AssistWrench& pd, AssistWrench& out) const 
   const double cap = c_.assist_budget * weight_;
   if (!(cap > 0)) return;
   out = pd;
-  if (const double* res = ref_->residual_at(i)) {
+  if (!residual_.empty()) {
+    const double* res = residual_.data() + 6 * static_cast<std::size_t>(i);
     mju_addToScl3(out.force.data(), res, c_.residual_feedforward_gain);
     mju_addToScl3(out.torque.data(), res + 3, c_.residual_feedforward_gain);
   }

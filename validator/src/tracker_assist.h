@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -31,6 +32,9 @@ class RootAssist {
 
   const TrackingReference* ref_ = nullptr;
   TrackerConfig c_;
+  /// The reference's CoM, CoM velocity, ω̄ (samples×3) and residual wrench (samples×6), each averaged
+  /// over ±reference_smoothing_s: capture jitter in them would drive the assist, not the motion.
+  std::vector<double> com_, com_vel_, ang_vel_, residual_;
   int root_qadr_ = 0;
   double weight_ = 0;  ///< m·g
 };

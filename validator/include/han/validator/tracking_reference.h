@@ -10,8 +10,12 @@
 
 namespace han::validator {
 
-/// `m` is the gate's model (its timestep is the control period). `stage1` supplies the contacts.
+/// `m` is the gate's model (its timestep is the control period). `stage1` supplies the contacts. The
+/// accelerations the inverse dynamics uses are averaged over ±`accel_smoothing_s` (0 = none): the
+/// single-frame jitter of real captures would otherwise show up as feedforward torque and residual
+/// wrench spikes that no motion needs.
 Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjModel* m, const Motion& motion,
-                                                   const Stage1Result& stage1, const Stage1Config& s1config);
+                                                   const Stage1Result& stage1, const Stage1Config& s1config,
+                                                   double accel_smoothing_s = 0);
 
 }  // namespace han::validator
