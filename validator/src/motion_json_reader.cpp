@@ -158,17 +158,19 @@ class MotionSax {
     return true;
   }
 
+  // Called for every number of the file: the field name is built only for an error.
   bool number(Scalar kind, double v) {
     Level& l = stack_.back();
     MotionFrame& f = motion_.frames.back();
-    const std::string at = element_field();
-    const std::size_t k = l.count++;
-    if (l.ctx == Ctx::contacts) return contact_flag(kind, v, k, at, f);
+    if (l.ctx == Ctx::contacts) return contact_flag(kind, v, f);
     if (kind != Scalar::number) {
-      if (l.ctx == Ctx::joints) return fail(type_error(at, "a number"));
-      defer(type_error(at, "a number"));
+      Error e = type_error(element_field(), "a number");
+      ++l.count;
+      if (l.ctx == Ctx::joints) return fail(std::move(e));
+      defer(std::move(e));
       return true;
     }
+    const std::size_t k = l.count++;
     if (l.ctx == Ctx::root_pos && k < 3) f.root_pos[k] = v;
     if (l.ctx == Ctx::root_quat && k < 4) f.root_quat_wxyz[k] = v;
     if (l.ctx == Ctx::joints) {
@@ -181,13 +183,11 @@ class MotionSax {
     return true;
   }
 
-  bool contact_flag(Scalar kind, double v, std::size_t k, const std::string& at, MotionFrame& f) {
+  bool contact_flag(Scalar kind, double v, MotionFrame& f) {
     const bool ok = kind == Scalar::boolean || (kind == Scalar::number && (v == 0.0 || v == 1.0));
-    if (!ok) {
-      defer(make_error("motion_bad_contact_flag", "a contact flag must be 0 or 1", at));
-      return true;
-    }
-    if (k < 4) (*f.contacts)[k] = v == 1.0 ? 1 : 0;
+    if (!ok) defer(make_error("motion_bad_contact_flag", "a contact flag must be 0 or 1", element_field()));
+    const std::size_t k = stack_.back().count++;
+    if (ok && k < 4) (*f.contacts)[k] = v == 1.0 ? 1 : 0;
     return true;
   }
 
