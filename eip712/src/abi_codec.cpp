@@ -29,16 +29,7 @@ Bytes padded(ByteView b, bool with_length) {
   return out;
 }
 
-std::size_t static_size(const AbiType& t) {
-  if (t.kind == Kind::kArray) return *t.length * static_size(t.components[0]);
-  if (t.kind == Kind::kTuple) {
-    std::size_t n = 0;
-    for (const auto& c : t.components) n += static_size(c);
-    return n;
-  }
-  return 32;
-}
-std::size_t head_size(const AbiType& t) { return t.is_dynamic() ? 32 : static_size(t); }
+std::size_t head_size(const AbiType& t) { return t.is_dynamic() ? 32 : t.static_size(); }
 
 Result<Bytes> encode_value(const AbiType& t, const AbiValue& v, const std::string& path, int depth);
 
@@ -147,10 +138,23 @@ Result<std::size_t> read_size(ByteView frame, std::size_t at, const std::string&
   return static_cast<std::size_t>(n);
 }
 
-Result<AbiValue> decode_value(const AbiType& t, ByteView frame, std::size_t at, const std::string& path, int depth);
+// Words of data a decode may still read. Canonical data reads each word at most once; offsets that point
+// several values at the same data (allowed by the format) would let a few kilobytes decode to billions of
+// values, so reading more words than the data has is refused.
+struct Budget {
+  std::size_t words;
+  bool take(std::size_t n) {
+    if (n > words) return false;
+    words -= n;
+    return true;
+  }
+};
+
+Result<AbiValue> decode_value(const AbiType& t, ByteView frame, std::size_t at, const std::string& path, int depth,
+                              Budget& budget);
 
 Result<std::vector<AbiValue>> decode_sequence(const std::vector<const AbiType*>& types, ByteView frame,
-                                              const std::string& path, int depth) {
+                                              const std::string& path, int depth, Budget& budget) {
   std::vector<AbiValue> out;
   std::size_t head = 0;
   for (std::size_t i = 0; i < types.size(); ++i) {
@@ -161,7 +165,7 @@ Result<std::vector<AbiValue>> decode_sequence(const std::vector<const AbiType*>&
       if (!offset) return offset.error();
       pos = *offset;
     }
-    auto v = decode_value(*types[i], frame, pos, at, depth + 1);
+    auto v = decode_value(*types[i], frame, pos, at, depth + 1, budget);
     if (!v) return v.error();
     out.push_back(std::move(*v));
     head += head_size(*types[i]);
@@ -192,8 +196,10 @@ Result<AbiValue> decode_word(const AbiType& t, ByteView w, const std::string& pa
   }
 }
 
-Result<AbiValue> decode_value(const AbiType& t, ByteView frame, std::size_t at, const std::string& path, int depth) {
+Result<AbiValue> decode_value(const AbiType& t, ByteView frame, std::size_t at, const std::string& path, int depth,
+                              Budget& budget) {
   if (depth > kMaxDepth) return bad_data("data nests too deeply", path);
+  const Error reused = bad_data("offsets reuse data: more values than the data holds", path);
   if (at > frame.size()) return bad_data("offset beyond the data", path);
   std::vector<const AbiType*> types;
   switch (t.kind) {
@@ -205,6 +211,7 @@ Result<AbiValue> decode_value(const AbiType& t, ByteView frame, std::size_t at, 
       if (!t.length) {
         auto len = read_size(frame, at, path);
         if (!len) return len.error();
+        if (!budget.take(1)) return reused;
         n = *len;
         at += 32;
       }
@@ -219,6 +226,7 @@ Result<AbiValue> decode_value(const AbiType& t, ByteView frame, std::size_t at, 
       if (!len) return len.error();
       std::size_t padded_len = (*len + 31) / 32 * 32;
       if (at + 32 + padded_len > frame.size()) return bad_data("bytes longer than the data", path);
+      if (!budget.take(1 + padded_len / 32)) return reused;
       ByteView body = frame.subspan(at + 32, *len);
       ByteView pad = frame.subspan(at + 32 + *len, padded_len - *len);
       if (std::any_of(pad.begin(), pad.end(), [](std::uint8_t b) { return b != 0; }))
@@ -228,9 +236,10 @@ Result<AbiValue> decode_value(const AbiType& t, ByteView frame, std::size_t at, 
     }
     default:
       if (at + 32 > frame.size()) return bad_data("data too short", path);
+      if (!budget.take(1)) return reused;
       return decode_word(t, frame.subspan(at, 32), path);
   }
-  auto items = decode_sequence(types, frame.subspan(at), path, depth);
+  auto items = decode_sequence(types, frame.subspan(at), path, depth, budget);
   if (!items) return items.error();
   return AbiValue::list(std::move(*items));
 }
@@ -247,7 +256,8 @@ Result<Bytes> encode(const std::vector<AbiType>& types, const std::vector<AbiVal
 Result<std::vector<AbiValue>> decode(const std::vector<AbiType>& types, ByteView data) {
   std::vector<const AbiType*> ptrs;
   for (const auto& t : types) ptrs.push_back(&t);
-  return decode_sequence(ptrs, data, "args", 0);
+  Budget budget{data.size() / 32};
+  return decode_sequence(ptrs, data, "args", 0, budget);
 }
 
 }  // namespace han::abi

@@ -8,6 +8,7 @@ namespace han::abi {
 namespace {
 
 using Kind = AbiType::Kind;
+constexpr std::size_t kMaxStaticBytes = 1u << 24;  // a static type's encoded size: bounds every size product
 
 Error type_error(const std::string& detail, std::string_view text) {
   return make_error("invalid_abi_type", detail + ": \"" + std::string(text) + "\"");
@@ -73,7 +74,12 @@ class Parser {
     AbiType t;
     t.kind = Kind::kTuple;
     ++pos_;  // '('
-    if (pos_ < text_.size() && text_[pos_] == ')') return ++pos_, t;
+    if (pos_ < text_.size() && text_[pos_] == ')') {
+      // `()` is an empty parameter list, not a type: nested, or as an array element, it has no size, and
+      // an array of it would decode any count from no data.
+      if (depth > 0) return type_error("an empty tuple is not a type", text_);
+      return ++pos_, t;
+    }
     while (true) {
       auto member = parse_type(depth + 1);
       if (!member) return member;
@@ -98,6 +104,7 @@ class Parser {
       std::size_t close = text_.find(']', pos_);
       if (close == std::string_view::npos) return type_error("unterminated array suffix", text_);
       std::string_view digits = text_.substr(pos_ + 1, close - pos_ - 1);
+      if (t.kind == Kind::kTuple && t.components.empty()) return type_error("an empty tuple is not a type", text_);
       AbiType arr;
       arr.kind = Kind::kArray;
       if (!digits.empty()) {
@@ -105,6 +112,9 @@ class Parser {
         auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
         if (ec != std::errc() || p != digits.data() + digits.size() || n == 0 || digits[0] == '0' || n > (1u << 20))
           return type_error("bad fixed array length", text_);
+        // Nested fixed arrays multiply: bound the static size so that no size computation can overflow.
+        if (!t.is_dynamic() && t.static_size() > kMaxStaticBytes / n)
+          return type_error("fixed array larger than 16 MiB", text_);
         arr.length = n;
       }
       arr.components.push_back(std::move(t));
@@ -121,6 +131,16 @@ class Parser {
 }  // namespace
 
 Result<AbiType> AbiType::parse(std::string_view text) { return Parser(text).parse_all(); }
+
+std::size_t AbiType::static_size() const {
+  if (kind == Kind::kArray) return *length * components[0].static_size();
+  if (kind == Kind::kTuple) {
+    std::size_t n = 0;
+    for (const auto& c : components) n += c.static_size();
+    return n;
+  }
+  return 32;
+}
 
 Result<AbiType> AbiType::from_json(const nlohmann::json& param) {
   if (!param.is_object() || !param.contains("type") || !param["type"].is_string())

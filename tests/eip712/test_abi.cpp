@@ -206,3 +206,49 @@ TEST(Abi, EventTopicsAndLogDecoding) {
   topics[0] = tag_hash;
   EXPECT_EQ(ev->decode(topics, data).error().code, "abi_event_mismatch");
 }
+
+// Found by fuzz_abi (tests/fuzz/corpus/abi/finding_empty_tuple_array): `()[]` decoded any element count from
+// no data, so its re-encoding did not decode. Empty tuples are parameter lists, not types.
+TEST(Abi, EmptyTupleIsOnlyAParameterList) {
+  EXPECT_TRUE(AbiType::parse("()").ok());
+  for (const char* text : {"()[]", "()[3]", "(())", "(uint8,())", "(())[]"})
+    EXPECT_EQ(AbiType::parse(text).error().code, "invalid_abi_type") << text;
+}
+
+TEST(Abi, FixedArraySizesCannotOverflow) {
+  EXPECT_TRUE(AbiType::parse("uint256[1024][512]").ok());                        // 16 MiB
+  EXPECT_EQ(AbiType::parse("uint256[1024][513]").error().code, "invalid_abi_type");
+  EXPECT_EQ(AbiType::parse("uint8[1048576][1048576][1048576]").error().code, "invalid_abi_type");  // 2^65 bytes
+  EXPECT_TRUE(AbiType::parse("bytes[1048576]").ok());  // dynamic elements: 32-byte heads, bounded by the data
+}
+
+// Offsets may point several values at the same tail; without a bound a few kilobytes decode to billions
+// of values. Decoding reads at most as many words as the data has.
+TEST(Abi, OffsetReuseCannotMultiplyTheData) {
+  // uint256[][] with 64 outer elements all pointing at one inner array of 64 words: 64·64 values from
+  // about 130 words.
+  Bytes data;
+  auto word = [&](std::uint64_t v) {
+    Bytes w(32, 0);
+    for (int i = 0; i < 8; ++i) w[31 - i] = static_cast<std::uint8_t>(v >> (8 * i));
+    data.insert(data.end(), w.begin(), w.end());
+  };
+  const std::uint64_t n = 64;
+  word(32);  // offset of the outer array
+  word(n);   // its length
+  for (std::uint64_t i = 0; i < n; ++i) word(n * 32);  // every element's offset: the same inner array
+  word(n);
+  for (std::uint64_t i = 0; i < n; ++i) word(i);
+  auto r = decode(types({"uint256[][]"}), data);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, "invalid_abi_data");
+  // The canonical encoding of the same values still decodes.
+  std::vector<AbiValue> inner;
+  for (std::uint64_t i = 0; i < n; ++i) inner.push_back(AbiValue::integer(i));
+  std::vector<AbiValue> outer(n, AbiValue::list(inner));
+  auto canonical = encode(types({"uint256[][]"}), {AbiValue::list(outer)});
+  ASSERT_TRUE(canonical.ok());
+  auto back = decode(types({"uint256[][]"}), *canonical);
+  ASSERT_TRUE(back.ok()) << back.error().detail;
+  EXPECT_EQ((*back)[0], AbiValue::list(outer));
+}

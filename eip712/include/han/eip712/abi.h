@@ -38,6 +38,8 @@ struct AbiType {
 
   std::string canonical() const;
   bool is_dynamic() const;
+  /// Encoded size in bytes of a static type (parse bounds it to 16 MiB). Precondition: !is_dynamic().
+  std::size_t static_size() const;
 };
 
 /// A value for an AbiType: integers for uint/int, bool, Address, Bytes for bytes and bytesN, std::string,
