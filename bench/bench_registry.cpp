@@ -50,7 +50,11 @@ RegistryConfig config() {
 
 bool append_range(Registry& reg, std::uint64_t begin, std::uint64_t end, const Signature& sig, const Address& who) {
   for (std::uint64_t i = begin; i < end; ++i) {
-    auto out = reg.accept_episode(request(i, sig, who));
+    const AcceptRequest r = request(i, sig, who);
+    const auto& a = r.attestation;
+    auto reserved = reg.reserve_signing(SigningKind::attestation, a.episode_hash.view(),
+                                        eip712::digest(a, reg.config().domain), a.timestamp);
+    auto out = reserved ? reg.accept_episode(r) : Result<AcceptOutcome>(reserved.error());
     if (!out) {
       std::fprintf(stderr, "accept %llu failed: %s %s\n", static_cast<unsigned long long>(i), out.error().code.c_str(),
                    out.error().detail.c_str());

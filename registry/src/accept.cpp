@@ -3,6 +3,7 @@
 #include "codec.h"
 #include "credits_ledger.h"
 #include "eligibility.h"
+#include "embeddings.h"
 #include "episodes.h"
 #include "log_store.h"
 #include "registry_impl.h"
@@ -22,6 +23,7 @@ Status check_request(const AcceptRequest& r) {
   if (a.contributor.is_zero()) return make_error("invalid_contributor", "contributor is zero", "contributor");
   // Stored as a signed 64-bit SQLite integer.
   if (a.timestamp > std::uint64_t{1} << 62) return make_error("invalid_timestamp", "timestamp out of range", "timestamp");
+  if (!r.embedding.empty() && r.meta.task.empty()) return make_error("invalid_task", "an embedding needs its task", "task");
   return ok_status();
 }
 
@@ -86,7 +88,7 @@ Result<AcceptOutcome> Registry::accept_episode(const AcceptRequest& r) {
     AcceptOutcome out;
     out.stored.attestation = a;
     out.stored.digest = digest;
-    auto sigs = signing::record(db, SigningKind::attestation, a.episode_hash.view(), digest, r.signatures, a.timestamp);
+    auto sigs = signing::record(db, SigningKind::attestation, a.episode_hash.view(), digest, r.signatures);
     if (!sigs) return sigs.error();
     out.stored.signatures = *sigs;
 
@@ -101,6 +103,7 @@ Result<AcceptOutcome> Registry::accept_episode(const AcceptRequest& r) {
     insert_attestation(db, episode_id, out.stored);
     const EligibilityRecord e = eligibility_for(db, cfg, r, out.over_capacity);
     eligibility::insert(db, e, reasons);
+    if (!r.embedding.empty()) embeddings::insert(db, a.episode_hash, r.meta.task, r.embedding);
     out.weight = e.weight;
     return out;
   });
@@ -108,9 +111,12 @@ Result<AcceptOutcome> Registry::accept_episode(const AcceptRequest& r) {
 
 Status Registry::record_rejection(const RejectRequest& r) {
   if (r.reasons.empty()) return make_error("missing_reasons", "a rejection records why", "reasons");
+  if (r.validator_id.is_zero()) return make_error("invalid_validator_id", "a rejection names its validator", "validatorId");
   return impl_->write([&](sql::Db& db) -> Status {
-    episodes::insert_episode(db, r.episode_hash, r.contributor, r.meta, r.metrics, r.quality, r.novelty, r.band,
-                             r.reasons, false, r.recorded_at);
+    if (episodes::rejection_exists(db, r.episode_hash, r.validator_id)) return ok_status();
+    const std::int64_t id = episodes::insert_episode(db, r.episode_hash, r.contributor, r.meta, r.metrics, r.quality,
+                                                     r.novelty, r.band, r.reasons, false, r.recorded_at);
+    episodes::set_validator_id(db, id, r.validator_id);
     return ok_status();
   });
 }

@@ -27,23 +27,51 @@ std::optional<StoredCheckpoint> one(sql::Stmt& st) {
 }
 }  // namespace
 
+namespace {
+// Step 1 (own transaction): the stored checkpoint of the current size, or the reservation of its digest.
+// An earlier, interrupted attempt at this size left a reservation: its timestamp gives the same digest.
+struct Prepared {
+  StoredCheckpoint checkpoint;
+  bool stored = false;
+};
+}  // namespace
+
 Result<StoredCheckpoint> Registry::make_checkpoint(std::uint64_t timestamp, const Signer& sign) {
-  return impl_->write([&](sql::Db& db) -> Result<StoredCheckpoint> {
+  auto prepared = impl_->write([&](sql::Db& db) -> Result<Prepared> {
     const std::uint64_t size = log_store::size(db);
     static const std::string kAtSize = std::string(kSelect) + "WHERE tree_size = ?1";
-    if (auto existing = one(db.q(kAtSize.c_str(), size))) return *existing;
-
-    StoredCheckpoint c;
-    c.checkpoint = {size, merkle::root(size, log_store::nodes(db)), timestamp};
-    c.digest = eip712::digest(c.checkpoint, impl_->config.domain);
+    if (auto existing = one(db.q(kAtSize.c_str(), size))) return Prepared{*existing, true};
+    const Bytes subject = signing::checkpoint_subject(size);
+    const auto earlier = signing::find(db, SigningKind::checkpoint, subject);
+    Prepared p;
+    p.checkpoint.checkpoint = {size, merkle::root(size, log_store::nodes(db)), earlier ? earlier->timestamp : timestamp};
+    p.checkpoint.digest = eip712::digest(p.checkpoint.checkpoint, impl_->config.domain);
+    auto reserved = signing::reserve(db, SigningKind::checkpoint, subject, p.checkpoint.digest,
+                                     p.checkpoint.checkpoint.timestamp);
+    if (!reserved) return reserved.error();
+    p.checkpoint.signatures = reserved->signatures;
+    return p;
+  });
+  if (!prepared) return prepared.error();
+  if (prepared->stored) return prepared->checkpoint;
+  StoredCheckpoint c = std::move(prepared->checkpoint);
+  // Step 2: sign outside any transaction, only what the record allowed.
+  if (c.signatures.empty()) {
     auto sigs = sign(c.digest);
     if (!sigs) return sigs.error();
-    auto recorded = signing::record(db, SigningKind::checkpoint, signing::checkpoint_subject(size), c.digest, *sigs,
-                                    timestamp);
+    c.signatures = std::move(*sigs);
+  }
+  // Step 3: store it, unless a concurrent call already did.
+  return impl_->write([&](sql::Db& db) -> Result<StoredCheckpoint> {
+    static const std::string kAtSize = std::string(kSelect) + "WHERE tree_size = ?1";
+    const std::uint64_t size = c.checkpoint.tree_size;
+    if (auto existing = one(db.q(kAtSize.c_str(), size))) return *existing;
+    auto recorded = signing::record(db, SigningKind::checkpoint, signing::checkpoint_subject(size), c.digest,
+                                    c.signatures);
     if (!recorded) return recorded.error();
     c.signatures = *recorded;
     db.q("INSERT INTO checkpoints(tree_size, root_hash, timestamp, digest, signatures) VALUES(?1, ?2, ?3, ?4, ?5)",
-         size, c.checkpoint.root_hash, timestamp, c.digest, encode_signatures(c.signatures))
+         size, c.checkpoint.root_hash, c.checkpoint.timestamp, c.digest, encode_signatures(c.signatures))
         .run();
     return c;
   });

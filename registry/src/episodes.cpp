@@ -83,4 +83,16 @@ std::int64_t insert_episode(sql::Db& db, const Bytes32& episode_hash, const Addr
   return db.last_rowid();
 }
 
+bool rejection_exists(sql::Db& db, const Bytes32& episode_hash, const Bytes32& validator_id) {
+  auto& st = db.q("SELECT 1 FROM episodes WHERE episode_hash = ?1 AND validator_id = ?2 AND status = 'rejected'",
+                  episode_hash, validator_id);
+  const bool found = st.step();
+  st.reset();
+  return found;
+}
+
+void set_validator_id(sql::Db& db, std::int64_t episode_id, const Bytes32& validator_id) {
+  db.q("UPDATE episodes SET validator_id = ?2 WHERE id = ?1", episode_id, validator_id).run();
+}
+
 }  // namespace han::registry::episodes

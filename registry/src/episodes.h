@@ -23,4 +23,8 @@ std::int64_t insert_episode(sql::Db& db, const Bytes32& episode_hash, const Addr
                             std::optional<double> novelty, std::uint8_t band, const std::vector<std::string>& reasons,
                             bool accepted, std::uint64_t recorded_at);
 
+/// Whether a rejection of `episode_hash` by `validator_id` is recorded already.
+bool rejection_exists(sql::Db& db, const Bytes32& episode_hash, const Bytes32& validator_id);
+void set_validator_id(sql::Db& db, std::int64_t episode_id, const Bytes32& validator_id);
+
 }  // namespace han::registry::episodes

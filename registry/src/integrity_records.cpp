@@ -19,7 +19,7 @@ void check_counts(sql::Db& db, Findings& f) {
   const std::int64_t leaves = count(db, "SELECT COUNT(*) FROM log_leaves");
   const std::int64_t accepted = count(db, "SELECT COUNT(*) FROM episodes WHERE status = 'accepted'");
   const std::int64_t eligible = count(db, "SELECT COUNT(*) FROM eligibility");
-  const std::int64_t records = count(db, "SELECT COUNT(*) FROM signing_record WHERE kind = 'attestation'");
+  const std::int64_t records = count(db, "SELECT COUNT(*) FROM signing_record WHERE kind = 'attestation' AND length(signatures) > 0");
   const auto n = std::to_string(attestations);
   if (leaves != attestations) f.fail("counts", std::to_string(leaves) + " log leaves for " + n + " attestations");
   if (accepted != attestations) f.fail("counts", std::to_string(accepted) + " accepted episodes for " + n + " attestations");

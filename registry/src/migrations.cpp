@@ -98,7 +98,20 @@ CREATE TABLE api_keys(
   revoked INTEGER NOT NULL DEFAULT 0) WITHOUT ROWID;
 )sql";
 
-constexpr const char* kMigrations[] = {kV1};
+// Version 2: rejections once per (episodeHash, validatorId); the novelty corpus (accepted episodes'
+// embeddings, float32 little-endian); signing reservations keep their (possibly empty) signatures column.
+constexpr const char* kV2 = R"sql(
+ALTER TABLE episodes ADD COLUMN validator_id BLOB CHECK(validator_id IS NULL OR length(validator_id) = 32);
+CREATE UNIQUE INDEX episodes_rejected_once ON episodes(episode_hash, validator_id) WHERE status = 'rejected';
+
+CREATE TABLE embeddings(
+  episode_hash BLOB PRIMARY KEY REFERENCES attestations(episode_hash),
+  task TEXT NOT NULL, dim INTEGER NOT NULL CHECK(dim > 0),
+  vector BLOB NOT NULL CHECK(length(vector) = 4 * dim)) WITHOUT ROWID;
+CREATE INDEX embeddings_by_task ON embeddings(task);
+)sql";
+
+constexpr const char* kMigrations[] = {kV1, kV2};
 
 int user_version(sql::Db& db) {
   auto& st = db.q("PRAGMA user_version");

@@ -5,7 +5,7 @@
 
 namespace han::registry {
 
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
 
 /// Brings the schema to kSchemaVersion. Refuses (`schema_too_new`) a database from a newer release.
 Status migrate(sql::Db& db);

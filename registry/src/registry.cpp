@@ -1,4 +1,6 @@
 // Opening the registry: connections, migrations and the recorded signing domain.
+#include <cstdlib>
+#include <limits>
 #include <thread>
 
 #include "migrations.h"
@@ -16,31 +18,89 @@ std::optional<std::string> meta_get(sql::Db& db, const char* key) {
   return st.text(0);
 }
 
-struct DomainText {
-  std::string name, version, chain_id, contract;
-};
+using PinnedValues = std::vector<std::pair<std::string, std::string>>;
 
-DomainText domain_text(const eip712::Domain& d) {
-  return {d.name, d.version, to_decimal(d.chain_id), d.verifying_contract.checksummed()};
+PinnedValues domain_values(const eip712::Domain& d) {
+  return {{"domain.name", d.name}, {"domain.version", d.version}, {"domain.chainId", to_decimal(d.chain_id)},
+          {"domain.verifyingContract", d.verifying_contract.checksummed()}};
 }
 
-// Records the domain on first open; later opens must name the same one.
-Status pin_domain(sql::Db& db, const eip712::Domain& domain) {
-  const DomainText t = domain_text(domain);
-  const std::pair<const char*, const std::string*> fields[] = {
-      {"domain.name", &t.name}, {"domain.version", &t.version}, {"domain.chainId", &t.chain_id},
-      {"domain.verifyingContract", &t.contract}};
-  sql::Transaction txn(db, true);
-  for (const auto& [key, value] : fields) {
-    auto stored = meta_get(db, key);
+std::string join_bps(const std::array<std::uint32_t, kPoolCount>& bps) {
+  std::string out;
+  for (auto b : bps) out += (out.empty() ? "" : ",") + std::to_string(b);
+  return out;
+}
+
+// The rules every ledger entry was computed under: a different price, TGE or routing later would make
+// the recorded history disagree with itself.
+PinnedValues ledger_values(const LedgerConfig& c) {
+  return {{"ledger.tge_time", std::to_string(c.tge_time)},
+          {"ledger.epoch_length_s", std::to_string(c.epoch_length_s)},
+          {"ledger.base_capacity", std::to_string(c.base_capacity)},
+          {"ledger.credit_price_wei", to_decimal(c.credit_price_wei)},
+          {"ledger.routing_bps", join_bps(c.routing_bps)},
+          {"ledger.burn_mode", std::string(burn_mode_name(c.burn_mode))},
+          {"ledger.sink_address", c.sink_address.checksummed()}};
+}
+
+// Records the values on first open; later opens must name the same ones (`code`, field = the key).
+void pin_values(sql::Db& db, const PinnedValues& values, const char* code, std::optional<Error>& refused) {
+  for (const auto& [key, value] : values) {
+    auto stored = meta_get(db, key.c_str());
     if (!stored) {
-      db.q("INSERT INTO meta(key, value) VALUES(?1, ?2)", key, *value).run();
-    } else if (*stored != *value) {
-      return make_error("domain_mismatch", "database was created for a different " + std::string(key), key);
+      db.q("INSERT INTO meta(key, value) VALUES(?1, ?2)", key, value).run();
+    } else if (*stored != value) {
+      refused = make_error(code, "database was created with a different " + key + " (" + *stored + ")", key);
+      return;
     }
   }
+}
+
+Status pin_config(sql::Db& db, const RegistryConfig& config) {
+  sql::Transaction txn(db, true);
+  std::optional<Error> refused;
+  pin_values(db, domain_values(config.domain), "domain_mismatch", refused);
+  if (!refused) pin_values(db, ledger_values(config.ledger), "ledger_config_mismatch", refused);
+  if (refused) return *refused;
   txn.commit();
   return ok_status();
+}
+
+// The ledger config a database recorded (absent keys keep the defaults: databases from before pinning).
+Result<LedgerConfig> load_ledger(sql::Db& db) {
+  LedgerConfig c;
+  auto number = [&](const char* key, std::uint64_t& out) -> bool {
+    auto v = meta_get(db, key);
+    if (!v) return true;
+    auto n = parse_uint256_decimal(*v);
+    if (!n || *n > std::numeric_limits<std::uint64_t>::max()) return false;
+    out = static_cast<std::uint64_t>(*n);
+    return true;
+  };
+  bool ok = number("ledger.tge_time", c.tge_time) && number("ledger.epoch_length_s", c.epoch_length_s) &&
+            number("ledger.base_capacity", c.base_capacity);
+  if (auto price = meta_get(db, "ledger.credit_price_wei")) {
+    auto p = parse_uint256_decimal(*price);
+    ok = ok && p.ok();
+    if (p) c.credit_price_wei = *p;
+  }
+  if (auto bps = meta_get(db, "ledger.routing_bps")) {
+    std::size_t i = 0, pos = 0;
+    for (; i < kPoolCount && pos <= bps->size(); ++i) {
+      const std::size_t comma = std::min(bps->find(',', pos), bps->size());
+      c.routing_bps[i] = static_cast<std::uint32_t>(std::strtoul(bps->substr(pos, comma - pos).c_str(), nullptr, 10));
+      pos = comma + 1;
+    }
+    ok = ok && i == kPoolCount;
+  }
+  if (auto mode = meta_get(db, "ledger.burn_mode")) c.burn_mode = *mode == "sink_transfer" ? BurnMode::sink_transfer : BurnMode::direct_burn;
+  if (auto sink = meta_get(db, "ledger.sink_address")) {
+    auto a = Address::parse(*sink);
+    ok = ok && a.ok();
+    if (a) c.sink_address = *a;
+  }
+  if (!ok) return make_error("db_corrupt", "recorded ledger config does not parse");
+  return c;
 }
 
 Result<eip712::Domain> load_domain(sql::Db& db) {
@@ -75,7 +135,7 @@ Result<std::unique_ptr<Registry>> Registry::open(const std::string& path, const 
   if (!db) return db.error();
   if (auto m = migrate(**db); !m) return m.error();
   try {
-    if (auto p = pin_domain(**db, config.domain); !p) return p.error();
+    if (auto p = pin_config(**db, config); !p) return p.error();
   } catch (const sql::DbFailure& f) {
     return f.error;
   }
@@ -91,15 +151,23 @@ Result<std::unique_ptr<Registry>> Registry::open_read_only(const std::string& pa
   auto db = sql::Db::open(path, db_options(options, true));
   if (!db) return db.error();
   Result<eip712::Domain> domain = make_error("db_error", "unreachable");
+  Result<LedgerConfig> ledger = make_error("db_error", "unreachable");
   try {
     domain = load_domain(**db);
+    if (domain) {
+      sql::Transaction txn(**db, false);
+      ledger = load_ledger(**db);
+      txn.commit();
+    }
   } catch (const sql::DbFailure& f) {
     return f.error;
   }
   if (!domain) return domain.error();
+  if (!ledger) return ledger.error();
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->config.domain = *domain;
+  impl->config.ledger = *ledger;
   impl->options = options;
   impl->idle_readers.push_back(std::move(*db));
   return std::unique_ptr<Registry>(new Registry(std::move(impl)));

@@ -1,13 +1,17 @@
 #include "signing_record.h"
 
-#include <chrono>
-
 #include "codec.h"
 #include "registry_impl.h"
 
 namespace han::registry {
 
 namespace signing {
+
+namespace {
+Error conflict() {
+  return make_error("signing_conflict", "a different digest was already reserved for this subject", "digest");
+}
+}  // namespace
 
 std::string_view kind_name(SigningKind kind) {
   return kind == SigningKind::attestation ? "attestation" : "checkpoint";
@@ -19,33 +23,64 @@ Bytes checkpoint_subject(std::uint64_t tree_size) {
   return out;
 }
 
-Result<std::vector<Signature>> record(sql::Db& db, SigningKind kind, ByteView subject, const Bytes32& digest,
-                                      const std::vector<Signature>& signatures, std::uint64_t now) {
-  auto& st = db.q("SELECT digest, signatures FROM signing_record WHERE kind = ?1 AND subject = ?2",
+std::optional<SigningReservation> find(sql::Db& db, SigningKind kind, ByteView subject) {
+  auto& st = db.q("SELECT digest, recorded_at, signatures FROM signing_record WHERE kind = ?1 AND subject = ?2",
                   kind_name(kind), subject);
-  if (st.step()) {
-    const Bytes32 stored = st.b32(0);
-    auto sigs = signatures_col(st, 1);
-    st.reset();
-    if (stored != digest) {
-      return make_error("signing_conflict", "a different digest was already signed for this subject", "digest");
-    }
-    return sigs;
+  if (!st.step()) return std::nullopt;
+  SigningReservation r;
+  r.digest = st.b32(0);
+  r.timestamp = st.u64(1);
+  r.signatures = signatures_col(st, 2);
+  st.reset();
+  return r;
+}
+
+Result<SigningReservation> reserve(sql::Db& db, SigningKind kind, ByteView subject, const Bytes32& digest,
+                                   std::uint64_t timestamp) {
+  if (auto existing = find(db, kind, subject)) {
+    if (existing->digest != digest) return conflict();
+    return *existing;
   }
-  if (signatures.empty()) return make_error("missing_signature", "nothing to record", "signatures");
+  // Stored as a signed 64-bit SQLite integer.
+  if (timestamp > std::uint64_t{1} << 62) return make_error("invalid_timestamp", "timestamp out of range", "timestamp");
   db.q("INSERT INTO signing_record(kind, subject, digest, signatures, recorded_at) VALUES(?1, ?2, ?3, ?4, ?5)",
-       kind_name(kind), subject, digest, encode_signatures(signatures), now)
+       kind_name(kind), subject, digest, Bytes{}, timestamp)
+      .run();
+  SigningReservation r;
+  r.digest = digest;
+  r.timestamp = timestamp;
+  r.fresh = true;
+  return r;
+}
+
+Result<std::vector<Signature>> record(sql::Db& db, SigningKind kind, ByteView subject, const Bytes32& digest,
+                                      const std::vector<Signature>& signatures) {
+  auto existing = find(db, kind, subject);
+  if (!existing) return make_error("not_reserved", "the digest was not reserved before signing", "digest");
+  if (existing->digest != digest) return conflict();
+  if (!existing->signatures.empty()) return existing->signatures;
+  if (signatures.empty()) return make_error("missing_signature", "nothing to record", "signatures");
+  db.q("UPDATE signing_record SET signatures = ?3 WHERE kind = ?1 AND subject = ?2", kind_name(kind), subject,
+       encode_signatures(signatures))
       .run();
   return signatures;
 }
 
 }  // namespace signing
 
+Result<SigningReservation> Registry::reserve_signing(SigningKind kind, ByteView subject, const Bytes32& digest,
+                                                     std::uint64_t timestamp) {
+  return impl_->write([&](sql::Db& db) { return signing::reserve(db, kind, subject, digest, timestamp); });
+}
+
+Result<std::optional<SigningReservation>> Registry::signing_reservation(SigningKind kind, ByteView subject) const {
+  return impl_->read(
+      [&](sql::Db& db) -> Result<std::optional<SigningReservation>> { return signing::find(db, kind, subject); });
+}
+
 Result<std::vector<Signature>> Registry::record_signature(SigningKind kind, ByteView subject, const Bytes32& digest,
                                                           const std::vector<Signature>& signatures) {
-  const auto now = static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
-  return impl_->write([&](sql::Db& db) { return signing::record(db, kind, subject, digest, signatures, now); });
+  return impl_->write([&](sql::Db& db) { return signing::record(db, kind, subject, digest, signatures); });
 }
 
 }  // namespace han::registry

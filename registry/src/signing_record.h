@@ -1,6 +1,10 @@
 // Internal: the persistent signing record (SPEC §3.3), written in the caller's transaction.
+//
+// A row is made as a reservation (empty signatures) before any key is used; the signatures are filled in
+// when the signed record is stored. One digest per (kind, subject), ever.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "han/registry/records.h"
@@ -12,9 +16,14 @@ std::string_view kind_name(SigningKind kind);
 /// Subject of a checkpoint signature: the tree size as 8 big-endian bytes.
 Bytes checkpoint_subject(std::uint64_t tree_size);
 
-/// Records (kind, subject, digest, signatures) or returns what is stored for the same digest;
-/// a different digest for the subject is `signing_conflict`.
+std::optional<SigningReservation> find(sql::Db& db, SigningKind kind, ByteView subject);
+/// Reserves (kind, subject, digest) or returns the same reservation again; a different digest is
+/// `signing_conflict`.
+Result<SigningReservation> reserve(sql::Db& db, SigningKind kind, ByteView subject, const Bytes32& digest,
+                                   std::uint64_t timestamp);
+/// Fills in the signatures of a reservation holding `digest` (or returns those already recorded);
+/// no reservation is `not_reserved`, another digest `signing_conflict`.
 Result<std::vector<Signature>> record(sql::Db& db, SigningKind kind, ByteView subject, const Bytes32& digest,
-                                      const std::vector<Signature>& signatures, std::uint64_t now);
+                                      const std::vector<Signature>& signatures);
 
 }  // namespace han::registry::signing

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     if (i % 40 == 0) {
       (void)(*reg)->apply_ve_event({"v" + std::to_string(i), VeEvent::Op::create, contributor, uint256(1000 + i), t + 30 * 86400, t});
     }
-    auto out = (*reg)->accept_episode(make_request(i, oracle, cfg.domain, contributor, t));
+    auto out = reserve_and_accept(**reg, make_request(i, oracle, cfg.domain, contributor, t));
     if (!out) {
       std::fprintf(stderr, "accept %llu: %s %s\n", static_cast<unsigned long long>(i), out.error().code.c_str(),
                    out.error().detail.c_str());

@@ -73,6 +73,15 @@ inline AcceptRequest make_request(std::uint64_t i, const PrivateKey& oracle, con
   return r;
 }
 
+/// accept_episode after reserving the request's digest in the signing record, as the gateway does.
+inline Result<AcceptOutcome> reserve_and_accept(Registry& reg, const AcceptRequest& r) {
+  const auto& a = r.attestation;
+  auto reserved = reg.reserve_signing(SigningKind::attestation, a.episode_hash.view(),
+                                      eip712::digest(a, reg.config().domain), a.timestamp);
+  if (!reserved) return reserved.error();
+  return reg.accept_episode(r);
+}
+
 // ---- Independent RFC 6962 §2.1 reference (recursive MTH / PATH / PROOF over leaf data) ----
 namespace rfc {
 

@@ -39,7 +39,7 @@ struct CliTest : ::testing::Test {
     auto reg = Registry::open(db, cfg, {5000, false}).value();
     const auto oracle = key_from_seed("oracle");
     for (std::uint64_t i = 0; i < 11; ++i) {
-      ASSERT_TRUE(reg->accept_episode(make_request(i, oracle, cfg.domain, oracle.address(), kTge + 5)).ok());
+      ASSERT_TRUE(reserve_and_accept(*reg, make_request(i, oracle, cfg.domain, oracle.address(), kTge + 5)).ok());
     }
     root7 = reg->log_root(7).value().hex();
   }

@@ -26,11 +26,14 @@ TEST(Concurrency, WritersAndReadersAgree) {
   for (int w = 0; w < kWriters; ++w) {
     threads.emplace_back([&, w] {
       const auto oracle = key_from_seed("oracle");
-      const Address contributor = key_from_seed("c" + std::to_string(w)).address();
+      const Address own = key_from_seed("c" + std::to_string(w)).address();
+      const Address shared = key_from_seed("shared").address();
       for (int i = 0; i < kPerWriter; ++i) {
-        // Two writers share half their episodes: the duplicate must be recorded once.
+        // Writers share half their episodes (the same attestation, so the same reserved digest): the
+        // duplicate must be recorded once.
         const std::uint64_t n = static_cast<std::uint64_t>(i % 2 == 0 ? i : w * 1000 + i);
-        auto out = reg->accept_episode(make_request(n, oracle, cfg.domain, contributor, kTge + 100));
+        const Address& contributor = i % 2 == 0 ? shared : own;
+        auto out = reserve_and_accept(*reg, make_request(n, oracle, cfg.domain, contributor, kTge + 100));
         if (!out) ++failures;
       }
     });
@@ -75,10 +78,10 @@ TEST(Concurrency, BusyBeyondTheBoundIsAnError) {
   sqlite3* other = nullptr;
   ASSERT_EQ(sqlite3_open(dir.file("r.db").c_str(), &other), SQLITE_OK);
   ASSERT_EQ(sqlite3_exec(other, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
-  const auto out = a->accept_episode(make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge));
+  const auto out = reserve_and_accept(*a, make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge));
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error().code, "db_busy");
   sqlite3_exec(other, "ROLLBACK", nullptr, nullptr, nullptr);
   sqlite3_close(other);
-  EXPECT_TRUE(a->accept_episode(make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge)).ok());
+  EXPECT_TRUE(reserve_and_accept(*a, make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge)).ok());
 }

@@ -99,15 +99,15 @@ TEST_F(CreditsTest, CapacityBaseThenCreditsThenOverCapacity) {
   const std::uint64_t t = kTge + 100;
   ASSERT_TRUE(reg->purchase_credits({"p", buyer, uint256("1000000000000000000"), t}).ok());  // +1
   for (std::uint64_t i = 0; i < 4; ++i) {
-    EXPECT_FALSE(reg->accept_episode(make_request(i, oracle, domain, buyer, t)).value().over_capacity) << i;
+    EXPECT_FALSE(reserve_and_accept(*reg, make_request(i, oracle, domain, buyer, t)).value().over_capacity) << i;
   }
-  const auto over = reg->accept_episode(make_request(4, oracle, domain, buyer, t)).value();
+  const auto over = reserve_and_accept(*reg, make_request(4, oracle, domain, buyer, t)).value();
   EXPECT_TRUE(over.over_capacity);  // still attested and logged, weight 0
   EXPECT_EQ(over.weight, 0.0);
   EXPECT_EQ(over.stored.log_index, 4u);
   EXPECT_EQ(reg->capacity(buyer, t).value().used, 4u);
   // The next epoch starts from base capacity again.
-  EXPECT_FALSE(reg->accept_episode(make_request(5, oracle, domain, buyer, t + 604800)).value().over_capacity);
+  EXPECT_FALSE(reserve_and_accept(*reg, make_request(5, oracle, domain, buyer, t + 604800)).value().over_capacity);
   const auto records = reg->eligibility(buyer).value();
   ASSERT_EQ(records.size(), 6u);
   EXPECT_TRUE(records[4].over_capacity);

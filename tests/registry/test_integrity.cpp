@@ -26,7 +26,7 @@ struct IntegrityTest : ::testing::Test {
     ASSERT_TRUE(reg->purchase_credits({"p", who, uint256("5000000000000000000"), kTge + 1}).ok());
     ASSERT_TRUE(reg->apply_ve_event({"v", VeEvent::Op::create, who, uint256("1000"), kTge + 200 * 86400, kTge}).ok());
     for (std::uint64_t i = 0; i < 9; ++i) {
-      auto out = reg->accept_episode(make_request(i, oracle, cfg.domain, who, kTge + 10)).value();
+      auto out = reserve_and_accept(*reg, make_request(i, oracle, cfg.domain, who, kTge + 10)).value();
       acked.push_back({out.stored.log_index, out.stored.attestation.episode_hash});
     }
     auto signer = [&](const Bytes32& d) -> Result<std::vector<Signature>> { return std::vector<Signature>{sign_digest(oracle, d)}; };

@@ -26,7 +26,7 @@ struct LogTest : ::testing::Test {
     return [this](const Bytes32& d) -> Result<std::vector<Signature>> { return std::vector<Signature>{sign_digest(oracle, d)}; };
   }
   AcceptOutcome accept(std::uint64_t i, std::uint64_t t = kTge + 1000) {
-    return reg->accept_episode(make_request(i, oracle, cfg.domain, contributor, t)).value();
+    return reserve_and_accept(*reg, make_request(i, oracle, cfg.domain, contributor, t)).value();
   }
 };
 
@@ -62,7 +62,7 @@ TEST_F(LogTest, RootsAndProofsAtPastSizesMatchReference) {
 TEST_F(LogTest, DuplicateReturnsStoredAttestationAndRecordsNothing) {
   const auto first = accept(1);
   // Same episodeHash again, even signed at another time: the stored attestation comes back.
-  const auto again = reg->accept_episode(make_request(1, oracle, cfg.domain, contributor, kTge + 5000)).value();
+  const auto again = reserve_and_accept(*reg, make_request(1, oracle, cfg.domain, contributor, kTge + 5000)).value();
   EXPECT_TRUE(again.duplicate);
   EXPECT_EQ(again.stored.digest, first.stored.digest);
   EXPECT_EQ(again.stored.signatures, first.stored.signatures);
@@ -73,12 +73,22 @@ TEST_F(LogTest, DuplicateReturnsStoredAttestationAndRecordsNothing) {
 
 TEST_F(LogTest, SigningRecordRefusesSecondDigestAndAcceptanceLeavesNoTrace) {
   const auto req = make_request(7, oracle, cfg.domain, contributor, kTge + 1000);
+  const ByteView subject = req.attestation.episode_hash.view();
   const Bytes32 other = keccak256(std::string_view("another digest"));
+  const auto first = reg->reserve_signing(SigningKind::attestation, subject, other, kTge + 1).value();
+  EXPECT_TRUE(first.fresh);
+  EXPECT_TRUE(first.signatures.empty());
+  // The same digest again: the same reservation, not a new one; another digest is refused.
+  const auto again = reg->reserve_signing(SigningKind::attestation, subject, other, kTge + 99).value();
+  EXPECT_FALSE(again.fresh);
+  EXPECT_EQ(again.timestamp, kTge + 1);
+  EXPECT_EQ(reg->reserve_signing(SigningKind::attestation, subject, keccak256(std::string_view("x")), kTge + 1)
+                .error()
+                .code,
+            "signing_conflict");
   const auto sig = sign_digest(oracle, other);
-  ASSERT_TRUE(reg->record_signature(SigningKind::attestation, req.attestation.episode_hash.view(), other, {sig}).ok());
-  // The same digest again returns what is stored.
-  EXPECT_EQ(reg->record_signature(SigningKind::attestation, req.attestation.episode_hash.view(), other, {}).value(),
-            std::vector<Signature>{sig});
+  EXPECT_EQ(reg->record_signature(SigningKind::attestation, subject, other, {sig}).value(), std::vector<Signature>{sig});
+  EXPECT_EQ(reg->signing_reservation(SigningKind::attestation, subject).value()->signatures, std::vector<Signature>{sig});
   const auto refused = reg->accept_episode(req);
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().code, "signing_conflict");
@@ -86,6 +96,35 @@ TEST_F(LogTest, SigningRecordRefusesSecondDigestAndAcceptanceLeavesNoTrace) {
   EXPECT_EQ(reg->capacity(contributor, kTge + 1000).value().used, 0u);
   EXPECT_FALSE(reg->find_attestation(req.attestation.episode_hash).value().has_value());
   EXPECT_TRUE(reg->eligibility(contributor).value().empty());
+}
+
+TEST_F(LogTest, AcceptanceNeedsAReservation) {
+  const auto req = make_request(8, oracle, cfg.domain, contributor, kTge + 1000);
+  EXPECT_EQ(reg->accept_episode(req).error().code, "not_reserved");
+  EXPECT_EQ(reg->record_signature(SigningKind::attestation, req.attestation.episode_hash.view(),
+                                  eip712::digest(req.attestation, cfg.domain), req.signatures)
+                .error()
+                .code,
+            "not_reserved");
+  EXPECT_EQ(reg->log_size().value(), 0u);
+  EXPECT_TRUE(reserve_and_accept(*reg, req).ok());
+  EXPECT_EQ(reg->log_size().value(), 1u);
+}
+
+TEST_F(LogTest, InterruptedCheckpointIsResumedWithItsTimestamp) {
+  accept(0);
+  auto failing = [](const Bytes32&) -> Result<std::vector<Signature>> { return make_error("keystore_locked", "no key"); };
+  EXPECT_EQ(reg->make_checkpoint(kTge + 500, failing).error().code, "keystore_locked");
+  int calls = 0;
+  auto counting = [&](const Bytes32& d) -> Result<std::vector<Signature>> {
+    ++calls;
+    return std::vector<Signature>{sign_digest(oracle, d)};
+  };
+  // The retry signs the digest that was reserved (same timestamp), not a second checkpoint of size 1.
+  const auto c = reg->make_checkpoint(kTge + 900, counting).value();
+  EXPECT_EQ(c.checkpoint.timestamp, kTge + 500);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(recover_signer(c.digest, c.signatures.at(0)).value(), oracle.address());
 }
 
 TEST_F(LogTest, CheckpointsOncePerSize) {
@@ -124,9 +163,13 @@ TEST_F(LogTest, RejectionLeavesOnlyItsRecord) {
   RejectRequest r;
   r.episode_hash = keccak256(std::string_view("bad"));
   r.contributor = contributor;
+  r.validator_id = keccak256(std::string_view("validator"));
   r.band = 0;
   r.reasons = {"fell"};
   r.recorded_at = kTge + 10;
+  ASSERT_TRUE(reg->record_rejection(r).ok());
+  ASSERT_TRUE(reg->record_rejection(r).ok());  // idempotent: one record per (episodeHash, validatorId)
+  r.validator_id = keccak256(std::string_view("validator 2"));
   ASSERT_TRUE(reg->record_rejection(r).ok());
   EXPECT_EQ(reg->log_size().value(), 0u);
   EXPECT_FALSE(reg->find_attestation(r.episode_hash).value().has_value());
@@ -148,6 +191,26 @@ TEST_F(LogTest, DomainIsPinned) {
   auto ro = Registry::open_read_only(dir.file("r.db")).value();
   EXPECT_EQ(ro->config().domain.chain_id, cfg.domain.chain_id);
   EXPECT_EQ(ro->log_size().value(), 0u);
+}
+
+TEST_F(LogTest, LedgerConfigIsPinned) {
+  reg.reset();
+  const auto refused = [&](auto change) {
+    RegistryConfig other = cfg;
+    change(other.ledger);
+    auto r = Registry::open(dir.file("r.db"), other);
+    return r.ok() ? std::string("opened") : r.error().code + " " + r.error().field;
+  };
+  EXPECT_EQ(refused([](LedgerConfig& l) { l.credit_price_wei = 7; }), "ledger_config_mismatch ledger.credit_price_wei");
+  EXPECT_EQ(refused([](LedgerConfig& l) { l.tge_time += 1; }), "ledger_config_mismatch ledger.tge_time");
+  EXPECT_EQ(refused([](LedgerConfig& l) { l.base_capacity += 1; }), "ledger_config_mismatch ledger.base_capacity");
+  EXPECT_EQ(refused([](LedgerConfig& l) { std::swap(l.routing_bps[0], l.routing_bps[1]); }),
+            "ledger_config_mismatch ledger.routing_bps");
+  EXPECT_EQ(refused([](LedgerConfig&) {}), "opened");
+  auto ro = Registry::open_read_only(dir.file("r.db")).value();
+  EXPECT_EQ(ro->config().ledger.credit_price_wei, cfg.ledger.credit_price_wei);
+  EXPECT_EQ(ro->config().ledger.tge_time, cfg.ledger.tge_time);
+  EXPECT_EQ(ro->config().ledger.routing_bps, cfg.ledger.routing_bps);
 }
 
 TEST(Migrations, RefusesNewerSchema) {

@@ -93,7 +93,7 @@ TEST_F(VeHanTest, PowerAtAcceptanceIsRecordedInEligibility) {
   const Address contributor = owner;
   ASSERT_TRUE(reg->apply_ve_event(ev("c", VeEvent::Op::create, kMillion, kAt + 365 * kDay, kAt)).ok());
   const auto oracle = key_from_seed("oracle");
-  const auto out = reg->accept_episode(make_request(1, oracle, reg->config().domain, contributor, kAt + 30 * kDay)).value();
+  const auto out = reserve_and_accept(*reg, make_request(1, oracle, reg->config().domain, contributor, kAt + 30 * kDay)).value();
   const auto records = reg->eligibility(contributor).value();
   ASSERT_EQ(records.size(), 1u);
   EXPECT_EQ(records[0].ve_power, uint256("224708269913749365804160"));

@@ -59,6 +59,7 @@ struct AcceptRequest {
   bool near_duplicate = false;
   WeightFactors weight;
   std::vector<std::string> flags;     ///< reasons worth keeping (e.g. submitted physics differed)
+  std::vector<float> embedding;       ///< joins the task's novelty corpus (meta.task) when non-empty
 };
 
 struct StoredAttestation {
@@ -78,6 +79,7 @@ struct AcceptOutcome {
 /// A rejected episode (band 0 or a failed check): recorded with its reasons, nothing else.
 struct RejectRequest {
   Bytes32 episode_hash;
+  Bytes32 validator_id;  ///< one rejection record per (episode_hash, validator_id); a repeat is a no-op
   Address contributor;
   EpisodeMeta meta;
   std::optional<GateMetrics> metrics;
@@ -96,6 +98,21 @@ struct StoredCheckpoint {
 
 /// What a signature was made for; one digest per (kind, subject), ever.
 enum class SigningKind : std::uint8_t { attestation, checkpoint };
+
+/// A (kind, subject) → digest reservation in the signing record, made before any key is used.
+struct SigningReservation {
+  Bytes32 digest;
+  std::uint64_t timestamp = 0;        ///< the signed message's timestamp: a retry rebuilds the same digest
+  std::vector<Signature> signatures;  ///< empty until the signatures were recorded
+  bool fresh = false;                 ///< this call made the reservation
+};
+
+/// One stored embedding of an accepted episode (the novelty corpus, SPEC §2 step 4).
+struct StoredEmbedding {
+  Bytes32 episode_hash;
+  std::string task;
+  std::vector<float> vector;
+};
 
 struct VeLock {
   uint256 amount = 0;

@@ -16,7 +16,7 @@
 
 namespace han::registry {
 
-/// Signs a digest with the oracle key(s); called inside the checkpoint transaction.
+/// Signs a digest with the oracle key(s); called only after the digest was reserved, outside any transaction.
 using Signer = std::function<Result<std::vector<Signature>>(const Bytes32& digest)>;
 
 struct InclusionProof {
@@ -28,11 +28,12 @@ struct InclusionProof {
 
 class Registry {
  public:
-  /// Opens (creating and migrating as needed) the database at `path`. The domain is recorded on first
-  /// open; a different domain later is refused (`domain_mismatch`).
+  /// Opens (creating and migrating as needed) the database at `path`. The domain and the ledger config
+  /// are recorded on first open; a different one later is refused (`domain_mismatch`,
+  /// `ledger_config_mismatch`, field naming the value).
   static Result<std::unique_ptr<Registry>> open(const std::string& path, const RegistryConfig& config,
                                                 const OpenOptions& options = {});
-  /// Opens an existing database for reading only, with the domain it recorded (auditors, hanctl).
+  /// Opens an existing database for reading only, with the domain and ledger config it recorded.
   static Result<std::unique_ptr<Registry>> open_read_only(const std::string& path, const OpenOptions& options = {});
   ~Registry();
   Registry(const Registry&) = delete;
@@ -42,14 +43,26 @@ class Registry {
 
   // --- Episodes (SPEC §2 steps 8–10) ---
   /// Re-checks the duplicate, then records capacity use, the attestation and its signing record, the log
-  /// leaf and the eligibility record in one transaction. A known episodeHash returns the stored
-  /// attestation (duplicate = true) and records nothing.
+  /// leaf, the eligibility record and the embedding in one transaction. A known episodeHash returns the
+  /// stored attestation (duplicate = true) and records nothing. The digest must have been reserved
+  /// (reserve_signing) first: anything else is `not_reserved`.
   Result<AcceptOutcome> accept_episode(const AcceptRequest& request);
+  /// Records a rejection once per (episodeHash, validatorId); the same again is a no-op.
   Status record_rejection(const RejectRequest& request);
   Result<std::optional<StoredAttestation>> find_attestation(const Bytes32& episode_hash) const;
   Result<std::optional<StoredAttestation>> attestation_at(std::uint64_t log_index) const;
 
+  /// Every stored embedding, task by task (the novelty index is rebuilt from these on open).
+  Status for_each_embedding(const std::function<void(const StoredEmbedding&)>& visit) const;
+
   // --- Signing record (SPEC §3.3) ---
+  /// Reserves `digest` for (kind, subject) in its own transaction, before any key is used. A new
+  /// reservation, or the same digest again, returns the reservation (with the signatures once recorded);
+  /// a different digest is `signing_conflict` and nothing may be signed.
+  Result<SigningReservation> reserve_signing(SigningKind kind, ByteView subject, const Bytes32& digest,
+                                             std::uint64_t timestamp);
+  /// The reservation for (kind, subject), if any (a retry reuses its timestamp).
+  Result<std::optional<SigningReservation>> signing_reservation(SigningKind kind, ByteView subject) const;
   /// Records `digest` for (kind, subject) before the signatures may leave. The same digest again returns
   /// the stored signatures; a different digest for the same subject is `signing_conflict`.
   Result<std::vector<Signature>> record_signature(SigningKind kind, ByteView subject, const Bytes32& digest,
@@ -64,8 +77,10 @@ class Registry {
   /// Leaf data (attestation digests) in [start, start + count).
   Result<std::vector<Bytes32>> log_entries(std::uint64_t start, std::uint64_t count) const;
 
-  /// Signs and stores a LogCheckpoint of the current tree. If one exists for this size it is returned
-  /// unchanged (never two different checkpoints for one size) and `sign` is not called.
+  /// Signs and stores a LogCheckpoint of the current tree: reserves its digest first (own transaction),
+  /// then signs outside any transaction, then stores it. If one exists for this size it is returned
+  /// unchanged and `sign` is not called; a reservation left by an interrupted attempt is reused with its
+  /// timestamp (same digest), so one size never gets two different checkpoints.
   Result<StoredCheckpoint> make_checkpoint(std::uint64_t timestamp, const Signer& sign);
   Result<std::optional<StoredCheckpoint>> latest_checkpoint() const;
   Result<std::optional<StoredCheckpoint>> checkpoint_at(std::uint64_t tree_size) const;
