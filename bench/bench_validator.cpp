@@ -8,6 +8,7 @@
 #include <string>
 
 #include "han/validator/gate.h"
+#include "han/validator/gate_setup.h"
 #include "han/validator/zoo.h"
 
 namespace hv = han::validator;
@@ -35,13 +36,13 @@ double bare_loop(const mjModel* m, const hv::Motion& motion, const hv::Robot& ro
 int main(int argc, char** argv) {
   const std::string name = argc > 1 ? argv[1] : "walk_0.5";
   const double seconds = argc > 2 ? std::atof(argv[2]) : 10.0;
-  auto robot = hv::load_robot(HAN_SOURCE_DIR "/robots", "unitree_g1");
-  auto config = hv::load_gate_config(HAN_SOURCE_DIR "/config/gate.json");
-  if (!robot || !config) {
-    std::fprintf(stderr, "cannot load robot or config\n");
+  auto loaded = hv::load_gate(HAN_SOURCE_DIR "/robots", "unitree_g1", HAN_SOURCE_DIR "/config/gate.json");
+  if (!loaded) {
+    std::fprintf(stderr, "%s\n", loaded.error().detail.c_str());
     return 1;
   }
-  auto gate = hv::Gate::create(*robot, *config).value();
+  const hv::Gate& gate = *loaded;
+  const hv::Robot* robot = &gate.robot();
   auto motion = hv::make_feasible(*robot, name, seconds);
   if (!motion) {
     std::fprintf(stderr, "%s: %s\n", name.c_str(), motion.error().detail.c_str());

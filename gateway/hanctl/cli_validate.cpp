@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "han/validator/gate.h"
+#include "han/validator/gate_setup.h"
 #include "han/validator/motion_io.h"
 #include "han/validator/report.h"
 
@@ -52,14 +53,11 @@ void print_human(const hv::GateResult& r) {
 }
 
 void run_validate(const ValidateOptions& o) {
-  auto robot = hv::load_robot(o.robots_dir, o.robot);
-  if (!robot) throw ExitError{2, "cannot load robot " + o.robot + ": " + describe(robot.error())};
-  auto config = hv::load_gate_config(o.config);
-  if (!config) throw ExitError{2, "bad gate config: " + describe(config.error())};
-  if (o.assist && !(*o.assist >= 0 && *o.assist <= 10)) throw ExitError{2, "--assist must be in [0, 10]"};
-  const hv::Motion motion = read_input(o, *robot);
-  auto gate = hv::Gate::create(*robot, *config);
+  auto gate = hv::load_gate(o.robots_dir, o.robot, o.config);
   if (!gate) throw ExitError{2, describe(gate.error())};
+  if (o.assist && !(*o.assist >= 0 && *o.assist <= 10)) throw ExitError{2, "--assist must be in [0, 10]"};
+  const hv::Robot* robot = &gate->robot();
+  const hv::Motion motion = read_input(o, *robot);
   hv::GateOptions go;
   go.assist_budget = o.assist;
   go.keep_series = !o.report.empty();
