@@ -5,7 +5,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ make pkg-config libsecp256k1-dev libssl-dev libboost-dev nlohmann-json3-dev libmujoco-dev
           libeigen3-dev libsqlite3-dev sqlite3 libcrypto++-dev libcli11-dev libspdlog-dev libgtest-dev
-          libbenchmark-dev)
+          libbenchmark-dev libtomlplusplus-dev libhnswlib-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then missing+=(nodejs npm); fi

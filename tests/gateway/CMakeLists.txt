@@ -9,3 +9,10 @@ add_dependencies(hanctl_crypto_tests hanctl)
 han_add_gtest(hanctl_zoo_tests SOURCES test_cli_zoo.cpp LIBS han::validator LABELS fast)
 target_compile_definitions(hanctl_zoo_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(hanctl_zoo_tests hanctl)
+
+# The episode pipeline (gateway library): config, novelty and provenance without many gate runs (fast);
+# the accept paths on the real gate (slow: each gate run costs seconds).
+han_add_gtest(gateway_pipeline_tests SOURCES test_pipeline_config.cpp test_pipeline_novelty.cpp
+              test_pipeline_provenance.cpp LIBS han::gateway SQLite::SQLite3 LABELS fast)
+han_add_gtest(gateway_pipeline_accept_tests SOURCES test_pipeline_accept.cpp LIBS han::gateway SQLite::SQLite3
+              LABELS slow)

@@ -25,7 +25,13 @@ class CliCrypto : public han::test::ScratchDirTest {
  protected:
   void SetUp() override {
     ScratchDirTest::SetUp();
-    spit(dir_ / "pw", "test-password-do-not-print\n");
+    spit_private(dir_ / "pw", "test-password-do-not-print\n");
+  }
+
+  // Key and password files are read only at owner-only modes.
+  static void spit_private(const fs::path& p, const std::string& s) {
+    spit(p, s);
+    fs::permissions(p, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
   }
 
   // Runs `hanctl ARGS` through the shell, capturing stdout and stderr.
@@ -54,7 +60,7 @@ class CliCrypto : public han::test::ScratchDirTest {
   // The reference keystore (key of the attestation-onchain vector), copied at mode 0600.
   void install_reference_keystore() {
     json ks = json::parse(slurp(std::string(HAN_REFERENCE_DIR) + "/vectors/keystore_v3_scrypt.json"));
-    spit(file("ref_pw"), ks["_test_password"].get<std::string>());
+    spit_private(file("ref_pw"), ks["_test_password"].get<std::string>());
     spit(file("ref.json"), ks.dump());
     fs::permissions(file("ref.json"), fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
   }
@@ -64,7 +70,7 @@ class CliCrypto : public han::test::ScratchDirTest {
 unsigned mode_of(const fs::path& p) {
   struct stat st {};
   stat(p.c_str(), &st);
-  return st.st_mode & 0777;
+  return st.st_mode & 07777;
 }
 
 }  // namespace
@@ -170,7 +176,7 @@ TEST_F(CliCrypto, VerifyRefusesHighSAndBadV) {
 TEST_F(CliCrypto, KeystoreModeAndPasswordEnforced) {
   ASSERT_EQ(hanctl("keygen --out " + path("k.json") + " --scrypt-n 1024 --password-file " + path("pw")).code, 0);
   spit(file("doc.json"), doc_of(vector("eip712-spec-mail")).dump());
-  spit(file("bad_pw"), "not-the-password");
+  spit_private(file("bad_pw"), "not-the-password");
   CliRun bad =
       hanctl("sign-typed " + path("doc.json") + " --keystore " + path("k.json") + " --password-file " + path("bad_pw"));
   EXPECT_NE(bad.code, 0);
@@ -197,12 +203,13 @@ TEST_F(CliCrypto, TxSignMatchesEthersVector) {
   EXPECT_EQ(out["from"], "0x2c7536E3605D9C16a7a3D7b1898e529396a65c23");
 }
 
-TEST_F(CliCrypto, DemoCreatesDevKeystoreOnceAndVerifies) {
+TEST_F(CliCrypto, DemoGoesThroughThePipelineAndVerifies) {
   fs::path data = dir_ / "var";
   CliRun first = hanctl("demo --data-dir '" + data.string() + "'");
   ASSERT_EQ(first.code, 0) << first.err;
   json out = json::parse(first.out);
   EXPECT_EQ(out["verified"], true);
+  EXPECT_EQ(out["status"], 201);
   EXPECT_NE(out["note"].get<std::string>().find("SAMPLE"), std::string::npos);
   EXPECT_EQ(out["typedData"]["primaryType"], "MotionAttestation");
   // The attestation carries what the embedded gate measured on the bundled motion, not made-up numbers.
@@ -210,14 +217,15 @@ TEST_F(CliCrypto, DemoCreatesDevKeystoreOnceAndVerifies) {
   CliRun hash = hanctl("hash-motion " + std::string(HAN_SOURCE_DIR) + "/robots/unitree_g1/samples/walk_0.5.csv");
   ASSERT_EQ(hash.code, 0) << hash.err;
   EXPECT_EQ(message["episodeHash"].get<std::string>() + "\n", hash.out);
-  EXPECT_EQ(out["gate"]["survived"], true);
   EXPECT_EQ(message["physics"]["survived"], true);
-  EXPECT_EQ(message["band"], out["gate"]["band"]);
+  EXPECT_EQ(message["band"], out["band"]);
   EXPECT_GE(message["band"].get<int>(), 3);
   EXPECT_EQ(message["physics"]["trackedMs"], 10000);
-  EXPECT_EQ(mode_of(data / "oracle.keystore.json"), 0600u);
-  EXPECT_EQ(mode_of(data / "oracle.password"), 0600u);
-  std::string password = slurp(data / "oracle.password");
+  EXPECT_EQ(out["logIndex"], 0);
+  const fs::path state = data / "han-gateway";
+  EXPECT_EQ(mode_of(state / "oracle.keystore.json"), 0600u);
+  EXPECT_EQ(mode_of(state / "oracle.password"), 0600u);
+  std::string password = slurp(state / "oracle.password");
   password.pop_back();
   EXPECT_EQ(first.out.find(password), std::string::npos);
   EXPECT_EQ(first.err.find(password), std::string::npos);
@@ -227,12 +235,26 @@ TEST_F(CliCrypto, DemoCreatesDevKeystoreOnceAndVerifies) {
   CliRun check = hanctl("verify " + path("att.json") + " --expect-signer " + out["signer"].get<std::string>());
   EXPECT_EQ(check.code, 0) << check.out;
 
+  // Again: the same episode, the same key, the stored attestation (200), nothing new in the log.
   CliRun second = hanctl("demo --data-dir '" + data.string() + "'");
   ASSERT_EQ(second.code, 0) << second.err;
-  EXPECT_EQ(json::parse(second.out)["signer"], out["signer"]);  // same key reused
+  const json again = json::parse(second.out);
+  EXPECT_EQ(again["signer"], out["signer"]);
+  EXPECT_EQ(again["status"], 200);
+  EXPECT_EQ(again["digest"], out["digest"]);
 
-  fs::permissions(data / "oracle.keystore.json", fs::perms::others_read, fs::perm_options::add);
+  fs::permissions(state / "oracle.keystore.json", fs::perms::others_read, fs::perm_options::add);
   CliRun loose = hanctl("demo --data-dir '" + data.string() + "'");
   EXPECT_NE(loose.code, 0);
   EXPECT_NE(loose.err.find("0600"), std::string::npos);
+}
+
+TEST_F(CliCrypto, DemoNeverChangesTheDataDirsMode) {
+  fs::path shared = dir_ / "shared";
+  fs::create_directory(shared);
+  fs::permissions(shared, fs::perms::all | fs::perms::sticky_bit, fs::perm_options::replace);  // like /tmp
+  CliRun r = hanctl("demo --data-dir '" + shared.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(mode_of(shared), 01777u);
+  EXPECT_EQ(mode_of(shared / "han-gateway"), 0700u);
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 
 #include "han/eip712/result.h"
 #include "han/registry/config.h"
@@ -43,19 +44,40 @@ struct QualityConfig {
   std::map<std::string, double> task_weights;                  ///< w(task); others get default
   double default_task_weight = 1.0;
   double diversity_gain = 0.0;                                 ///< α(Δ) = 1 + gain·Δ
+  double near_duplicate_below = 0.01;                          ///< N below this: recorded as near duplicate
+  unsigned ann_m = 16;                                         ///< hnswlib graph degree
+  unsigned ann_ef_construction = 200;                          ///< hnswlib build beam
+  unsigned ann_ef_search = 64;                                 ///< hnswlib query beam
 };
+
+/// The gateway's registry defaults: base capacity > 0, so a fresh contributor's submissions are eligible.
+inline registry::RegistryConfig default_registry_config() {
+  registry::RegistryConfig c;
+  c.ledger.base_capacity = 100;
+  return c;
+}
 
 struct GatewayConfig {
   bool development = true;               ///< allows the zero verifyingContract; a dev key made at first run
-  registry::RegistryConfig registry;     ///< [domain], [ledger]
+  registry::RegistryConfig registry = default_registry_config();  ///< [domain], [ledger]
   ServerConfig server;
   EpisodeLimits episodes;
   QualityConfig quality;
   std::string robot = "unitree_g1";      ///< [gate] robot name (robots/<name>/)
   std::string gate_config_path;          ///< [gate] path of gate.json (default HAN_CONFIG_DIR/gate.json)
+  std::string robots_dir;                ///< [gate] robots folder (default the project's robots/)
 };
 
 /// Reads `path` (the default file when empty), then the environment overrides.
 Result<GatewayConfig> load_gateway_config(const std::string& path = {});
+/// The same from TOML text and an explicit environment (name → value; only HAN_<SECTION>_<KEY> of a
+/// known section is read). `source` names the text in errors.
+Result<GatewayConfig> parse_gateway_config(std::string_view toml_text, const std::map<std::string, std::string>& env,
+                                           std::string_view source = "config");
+/// HAN_CONFIG_DIR/gateway.toml.
+std::string default_gateway_config_path();
+/// Fails (`config_invalid` naming the key) unless the values can hold together: weights summing to 1,
+/// the ledger rules, a non-zero verifyingContract outside development mode, positive limits.
+Status check_gateway_config(const GatewayConfig& c);
 
 }  // namespace han::gateway

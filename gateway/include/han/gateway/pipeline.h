@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -52,15 +54,29 @@ class Pipeline {
   const registry::Registry& registry() const;
   const validator::Gate& gate() const;
   const GatewayConfig& config() const;
+  const OracleSigner& signer() const;
+
+  struct Impl;  ///< internal (gateway/src)
 
  private:
-  struct Impl;
   explicit Pipeline(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 
-/// Everything `hanctl serve` and `hanctl demo` need from a data dir: on first run in an empty DIR it
-/// creates the SQLite file, a development keystore (0600) and its password file, and says so in `notes`.
+/// The HTTP status of a library error code (400 bad input, 401/403 provenance, 404, 409 signing
+/// conflict, 503 busy, 500 anything internal).
+int status_for(const Error& e);
+
+/// Everything `hanctl serve` and `hanctl demo` need from a data dir. The state lives in a private
+/// subfolder DIR/han-gateway (created 0700; an existing one must be a folder of ours with no group or
+/// other access — nothing existing is ever chmod-ed). On first run it creates the SQLite file and, in
+/// development mode, a development keystore (0600) and its password file (0600), and says so in `notes`.
+/// Outside development mode the keystore and password file must already be there.
+struct GatewayPaths {
+  std::string private_dir, database, keystore, password;
+};
+GatewayPaths gateway_paths(const std::string& data_dir);
+
 struct GatewayHandle {
   std::shared_ptr<registry::Registry> registry;
   std::shared_ptr<const validator::Gate> gate;
@@ -68,6 +84,7 @@ struct GatewayHandle {
   std::unique_ptr<Pipeline> pipeline;
   std::string oracle_address;  ///< EIP-55
   std::vector<std::string> notes;
+  GatewayPaths paths;
 };
 Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config);
 

@@ -1,0 +1,27 @@
+// Internal: the Pipeline's state, shared by pipeline.cpp (set-up and reads) and pipeline_submit.cpp.
+#pragma once
+
+#include "episode_locks.h"
+#include "han/gateway/novelty.h"
+#include "han/gateway/pipeline.h"
+#include "han/gateway/signer.h"
+
+namespace han::gateway {
+
+struct Pipeline::Impl {
+  PipelineDeps deps;
+  NoveltyIndex novelty;
+  mutable EpisodeLocks locks;
+
+  explicit Impl(PipelineDeps d);
+  std::uint64_t now() const { return deps.clock(); }
+  const eip712::Domain& domain() const { return deps.registry->config().domain; }
+  /// The submit body for a stored attestation: its proof against the tree right after its leaf
+  /// (size logIndex + 1), so a repeat answers byte for byte the same body.
+  Result<nlohmann::json> stored_body(const registry::StoredAttestation& s) const;
+};
+
+/// An Error as its Answer (status from status_for).
+inline Answer answer_error(const Error& e) { return error_answer(status_for(e), e); }
+
+}  // namespace han::gateway

@@ -1,0 +1,241 @@
+// SPEC §2 steps 1–11 for one episode: parse, hash, provenance, duplicate and novelty, gate, quality, band,
+// then reserve → sign → accept (capacity, attestation, log, eligibility) and answer.
+#include <cmath>
+
+#include "episode_request.h"
+#include "han/eip712/oracle_types.h"
+#include "han/gateway/log_json.h"
+#include "pipeline_impl.h"
+#include "provenance.h"
+#include "quality.h"
+
+namespace han::gateway {
+
+namespace {
+
+using nlohmann::json;
+
+// Everything steps 4–7 work out before anything is recorded.
+struct Assessed {
+  EpisodeRequest request;
+  Bytes32 episode_hash;
+  Address device;
+  std::optional<double> novelty;
+  validator::GateResult gate;
+  eip712::PhysicsMetrics physics;
+  double quality = 0;
+  std::vector<std::string> flags;
+};
+
+RequestLimits request_limits(const Pipeline::Impl& p) {
+  return {&p.deps.config, p.deps.gate->robot().profile.joints};
+}
+
+// Submitted physics numbers are never trusted: each one given is compared with the gate's and flagged when
+// it differs by more than 5 %.
+std::vector<std::string> compare_physics(const json& submitted, const eip712::PhysicsMetrics& ours) {
+  std::vector<std::string> flags;
+  if (!submitted.is_object()) return flags;
+  const json mine = physics_json(ours);
+  for (const auto& [key, v] : submitted.items()) {
+    auto it = mine.find(key);
+    if (it == mine.end()) continue;
+    bool same = false;
+    if (v.is_boolean() && it->is_boolean()) same = v == *it;
+    if (v.is_number() && it->is_number()) {
+      const double a = v.get<double>(), b = it->get<double>();
+      same = std::isfinite(a) && std::fabs(a - b) <= 0.05 * std::max(std::fabs(b), 1.0);
+    }
+    if (!same) flags.push_back("submitted_physics_differs:" + key);
+  }
+  return flags;
+}
+
+registry::EpisodeMeta meta_of(const Assessed& a) {
+  const EpisodeRequest& r = a.request;
+  registry::EpisodeMeta m;
+  m.source = r.source;
+  m.task = r.task;
+  m.embodiment = r.embodiment;
+  m.robot_name = r.robot;
+  m.num_frames = static_cast<std::int64_t>(r.motion.frames.size());
+  m.task_description = r.task_description;
+  m.scene = r.scene;
+  m.submission_sig = Bytes(r.submission_signature.bytes.begin(), r.submission_signature.bytes.end());
+  m.device = a.device;
+  m.captured_at = r.captured_at;
+  return m;
+}
+
+registry::GateMetrics metrics_of(const validator::GateResult& g) {
+  return {g.survived, g.tracked_s, g.mpjpe_mm, g.foot_skate_cm_s, g.residual_g_mean, g.assist_g_mean};
+}
+
+eip712::MotionAttestation attestation_of(const Assessed& a, std::uint64_t timestamp) {
+  eip712::MotionAttestation m;
+  m.episode_hash = a.episode_hash;
+  m.contributor = a.request.contributor;
+  m.task_id = eip712::task_id(a.request.task);
+  m.quality_bps = eip712::quality_bps(a.quality);
+  m.physics = a.physics;
+  m.band = static_cast<std::uint8_t>(a.gate.band);
+  m.validator_id = *Bytes32::from_hex(a.gate.validator_id);
+  m.timestamp = timestamp;
+  return m;
+}
+
+}  // namespace
+
+namespace submit_steps {
+
+// Steps 1–3. Nothing is recorded for any failure here.
+Result<Assessed> admit(const Pipeline::Impl& p, const json& body) {
+  auto request = parse_episode_request(body, request_limits(p));
+  if (!request) return request.error();
+  Assessed a;
+  a.episode_hash = validator::episode_hash(request->motion);
+  if (request->claimed_hash && *request->claimed_hash != a.episode_hash) {
+    return make_error("episode_hash_mismatch",
+                      "episodeHash differs from the hash of the motion (" + a.episode_hash.hex() + ")", "episodeHash");
+  }
+  auto device = check_provenance(*request, a.episode_hash, *p.deps.registry, p.deps.config.episodes, p.now());
+  if (!device) return device.error();
+  a.device = *device;
+  a.request = std::move(*request);
+  return a;
+}
+
+// Steps 4 (novelty), 5 and 6.
+Status assess(const Pipeline::Impl& p, Assessed& a) {
+  const QualityConfig& q = p.deps.config.quality;
+  if (!a.request.embedding.empty()) {
+    auto d = p.novelty.nearest_distance(a.request.task, a.request.embedding);
+    if (!d) return d.error();
+    a.novelty = novelty_from_distance(*d, q.novelty_alpha);
+  }
+  validator::GateOptions options;
+  options.keep_series = false;
+  auto gate = p.deps.gate->run(a.request.motion, options);
+  if (!gate) return make_error("gate_failed", "the physics gate could not run: " + gate.error().detail, "motion");
+  a.gate = std::move(*gate);
+  const auto& g = a.gate;
+  a.physics = eip712::PhysicsMetrics::from_gate(g.survived, g.tracked_s, g.mpjpe_mm, g.foot_skate_cm_s,
+                                                g.residual_g_mean, g.assist_g_mean);
+  a.flags = compare_physics(a.request.physics, a.physics);
+  a.quality = quality(base_quality(a.request.scores, q), a.novelty, a.request.diversity, q);
+  return ok_status();
+}
+
+// Step 7, band 0: one rejection record per (episodeHash, validatorId), then 422.
+Answer reject(const Pipeline::Impl& p, const Assessed& a) {
+  registry::RejectRequest r;
+  r.episode_hash = a.episode_hash;
+  r.validator_id = *Bytes32::from_hex(a.gate.validator_id);
+  r.contributor = a.request.contributor;
+  r.meta = meta_of(a);
+  r.metrics = metrics_of(a.gate);
+  r.quality = a.quality;
+  r.novelty = a.novelty;
+  r.band = 0;
+  r.reasons = a.gate.reasons.empty() ? std::vector<std::string>{"band_reject"} : a.gate.reasons;
+  r.recorded_at = p.now();
+  if (auto s = p.deps.registry->record_rejection(r); !s) return answer_error(s.error());
+  return Answer{422,
+                {{"error", "rejected"},
+                 {"detail", "the physics gate rejected the motion"},
+                 {"field", "motion"},
+                 {"reasons", r.reasons},
+                 {"band", 0},
+                 {"metrics", physics_json(a.physics)}},
+                {}};
+}
+
+// Steps 8–10: reserve the digest (reusing an earlier reservation's timestamp), sign only what the record
+// allows, then accept in one transaction.
+Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, const Assessed& a) {
+  registry::Registry& reg = *p.deps.registry;
+  const ByteView subject = a.episode_hash.view();
+  auto earlier = reg.signing_reservation(registry::SigningKind::attestation, subject);
+  if (!earlier) return earlier.error();
+  const auto att = attestation_of(a, *earlier ? (*earlier)->timestamp : p.now());
+  auto reserved = reg.reserve_signing(registry::SigningKind::attestation, subject, eip712::digest(att, p.domain()),
+                                      att.timestamp);
+  if (!reserved) return reserved.error();
+  registry::AcceptRequest r;
+  r.attestation = att;
+  r.signatures = reserved->signatures;
+  if (r.signatures.empty()) {
+    auto sigs = p.deps.signer->sign(reserved->digest);
+    if (!sigs) return sigs.error();
+    r.signatures = std::move(*sigs);
+  }
+  r.meta = meta_of(a);
+  r.metrics = metrics_of(a.gate);
+  r.quality = a.quality;
+  r.novelty = a.novelty;
+  r.near_duplicate = a.novelty && *a.novelty < p.deps.config.quality.near_duplicate_below;
+  r.weight = weight_factors(a.request.task, a.request.diversity, a.gate.band, p.deps.config.quality,
+                            p.deps.gate->config().bands);
+  r.flags = a.flags;
+  r.embedding = a.request.embedding;
+  auto out = reg.accept_episode(r);
+  if (!out) return out.error();
+  if (!out->duplicate && !r.embedding.empty()) {
+    // The corpus row is committed; a failure here only costs this episode's place in the live index
+    // until the next start rebuilds it.
+    (void)p.novelty.add(a.request.task, r.embedding);
+  }
+  return out;
+}
+
+Answer answer_stored(const Pipeline::Impl& p, const registry::StoredAttestation& s, int status) {
+  auto body = p.stored_body(s);
+  if (!body) return answer_error(body.error());
+  return Answer{status, std::move(*body), {}};
+}
+
+}  // namespace submit_steps
+
+Answer Pipeline::submit_episode(const nlohmann::json& request) const {
+  using namespace submit_steps;
+  auto admitted = admit(*impl_, request);
+  if (!admitted) return answer_error(admitted.error());
+  Assessed& a = *admitted;
+  // Step 4: the same episode again answers what was stored. Concurrent copies queue here.
+  EpisodeLocks::Guard guard(impl_->locks, a.episode_hash);
+  auto known = impl_->deps.registry->find_attestation(a.episode_hash);
+  if (!known) return answer_error(known.error());
+  if (*known) return answer_stored(*impl_, **known, 200);
+  if (auto s = assess(*impl_, a); !s) return answer_error(s.error());
+  if (a.gate.band == 0) return reject(*impl_, a);
+  auto out = attest(*impl_, a);
+  if (!out) return answer_error(out.error());
+  return answer_stored(*impl_, out->stored, out->duplicate ? 200 : 201);
+}
+
+Answer Pipeline::validate_episode(const nlohmann::json& request) const {
+  auto robot = request.find("robot");
+  if (robot != request.end() && (!robot->is_string() || *robot != impl_->deps.config.robot)) {
+    return error_answer(400, "unknown_robot", "this gateway validates " + impl_->deps.config.robot, "robot");
+  }
+  auto motion = parse_motion_field(request, request_limits(*impl_));
+  if (!motion) return answer_error(motion.error());
+  validator::GateOptions options;
+  options.keep_series = false;
+  auto gate = impl_->deps.gate->run(*motion, options);
+  if (!gate) return answer_error(make_error("gate_failed", gate.error().detail, "motion"));
+  const auto& g = *gate;
+  const auto physics = eip712::PhysicsMetrics::from_gate(g.survived, g.tracked_s, g.mpjpe_mm, g.foot_skate_cm_s,
+                                                         g.residual_g_mean, g.assist_g_mean);
+  return Answer{200,
+                {{"episodeHash", g.episode_hash},
+                 {"validatorId", g.validator_id},
+                 {"band", g.band},
+                 {"bandName", g.band_name},
+                 {"reasons", g.reasons},
+                 {"metrics", physics_json(physics)},
+                 {"gate", validator::metrics_json(g)}},
+                {}};
+}
+
+}  // namespace han::gateway

@@ -1,0 +1,164 @@
+// The episode pipeline end to end on the real gate and a real SQLite file: accept, duplicate, signing
+// record (retry after an interrupted attempt, conflicting digest), rejection, over capacity.
+#include "han/registry/merkle.h"
+#include "pipeline_fixture.h"
+
+using namespace han;
+using namespace han::gateway;
+using namespace han::gateway::testing;
+
+namespace {
+
+// The answer's typed data, digest and signature, checked independently of the pipeline's own bookkeeping.
+void expect_verifiable(const json& body, const Address& oracle, const eip712::Domain& domain) {
+  const auto att = eip712::motion_attestation_from_typed_data(body["typedData"], domain).value();
+  const Bytes32 digest = eip712::digest(att, domain);
+  EXPECT_EQ(body["digest"], digest.hex());
+  ASSERT_EQ(body["signatures"].size(), 1u);
+  const auto sig = Signature::from_hex(body["signatures"][0].get<std::string>()).value();
+  EXPECT_EQ(recover_signer(digest, sig).value(), oracle);
+  const json& p = body["inclusionProof"];
+  std::vector<Bytes> proof;
+  for (const auto& h : p["proof"]) proof.push_back(from_hex(h.get<std::string>()).value());
+  const Bytes leaf = from_hex(p["leaf_hash"].get<std::string>()).value();
+  Bytes leaf_input{0x00};
+  leaf_input.insert(leaf_input.end(), digest.view().begin(), digest.view().end());
+  EXPECT_EQ(Bytes32::from_hex(p["leaf_hash"].get<std::string>()).value(), sha256(leaf_input));  // RFC 6962 leaf
+  EXPECT_TRUE(registry::merkle::verify_inclusion(p["leaf_index"], p["tree_size"], leaf, proof,
+                                                 from_hex(p["root"].get<std::string>()).value())
+                  .ok());
+}
+
+TEST(PipelineAccept, WalkEndToEndThenDuplicate) {
+  PipelineHarness h;
+  json req = h.request(walk_csv());
+  req["embedding"] = {0.1, 0.2, 0.3};
+  const Answer first = h.pipeline->submit_episode(req);
+  ASSERT_EQ(first.status, 201) << first.body.dump();
+  expect_verifiable(first.body, h.oracle.address(), h.registry->config().domain);
+  const json& msg = first.body["typedData"]["message"];
+  EXPECT_EQ(msg["episodeHash"], csv_hash(walk_csv()).hex());
+  EXPECT_EQ(msg["contributor"], h.contributor.address().checksummed());
+  EXPECT_EQ(msg["timestamp"], kNow);
+  EXPECT_EQ(msg["physics"]["trackedMs"], 10000);
+  EXPECT_EQ(first.body["band"], msg["band"]);
+  EXPECT_GE(first.body["band"].get<int>(), 3);
+  EXPECT_EQ(first.body["logIndex"], 0);
+  EXPECT_EQ(h.signer->signatures_made(), 1u);
+
+  // Eligibility W = Q · w(task) · α(Δ) · m(band), with Q from Eq. 3 and 6 (N = 1: empty corpus).
+  const auto e = h.registry->eligibility(h.contributor.address()).value();
+  ASSERT_EQ(e.size(), 1u);
+  const double q = 0.7 * (0.5 * 0.9 + 0.5 * 0.7) + 0.2 * 1.0 + 0.1 * 0.4;
+  EXPECT_NEAR(e[0].quality, q, 1e-12);
+  EXPECT_EQ(msg["qualityBps"], eip712::quality_bps(q));
+  const double m = shared_gate()->config().bands.multipliers[first.body["band"].get<std::size_t>()];
+  EXPECT_NEAR(e[0].weight, q * 1.0 * 1.0 * m, 1e-12);
+  EXPECT_FALSE(e[0].over_capacity);
+  ASSERT_TRUE(e[0].novelty.has_value());
+  EXPECT_DOUBLE_EQ(*e[0].novelty, 1.0);
+
+  // The same episode again (a new capture time, signed anew): 200, the same body, nothing recorded.
+  const std::string before = h.state();
+  h.now += 500;
+  const Answer again = h.pipeline->submit_episode(h.request(walk_csv(), h.now - 10, h.device));
+  EXPECT_EQ(again.status, 200);
+  EXPECT_EQ(again.body, first.body);
+  EXPECT_EQ(h.state(), before);
+  EXPECT_EQ(h.signer->signatures_made(), 1u);
+
+  // The read endpoint answers the same attestation; after a checkpoint its proof is against it.
+  EXPECT_EQ(h.pipeline->attestation(msg["episodeHash"].get<std::string>()).body["digest"], first.body["digest"]);
+  const Answer cp = h.pipeline->make_checkpoint();
+  ASSERT_EQ(cp.status, 200) << cp.body.dump();
+  EXPECT_EQ(cp.body["treeSize"], 1);
+  EXPECT_EQ(h.signer->signatures_made(), 2u);
+  EXPECT_EQ(h.pipeline->latest_checkpoint().body, cp.body);
+  EXPECT_EQ(h.pipeline->attestation(msg["episodeHash"].get<std::string>()).body["checkpoint"], cp.body);
+}
+
+// A first attempt that reserved its digest but never signed (the key failed, as a crash would leave it):
+// the retry, later, reuses the reservation's timestamp, so the one episode gets one digest.
+TEST(PipelineAccept, RetryAfterInterruptedAttemptSignsTheReservedDigest) {
+  PipelineHarness h;
+  const std::string csv = walk_csv(61);
+  auto keyless = h.make_pipeline(OracleSigner::from_keys({}));
+  const Answer failed = keyless->submit_episode(h.request(csv));
+  EXPECT_EQ(failed.status, 500);
+  EXPECT_EQ(failed.body["error"], "no_oracle_key");
+  EXPECT_EQ(h.count("SELECT COUNT(*) FROM attestations"), 0);
+  const auto reserved =
+      h.registry->signing_reservation(registry::SigningKind::attestation, csv_hash(csv).view()).value();
+  ASSERT_TRUE(reserved.has_value());
+  EXPECT_EQ(reserved->timestamp, kNow);
+
+  h.now += 120;
+  const Answer retry = h.pipeline->submit_episode(h.request(csv));
+  ASSERT_EQ(retry.status, 201) << retry.body.dump();
+  EXPECT_EQ(retry.body["typedData"]["message"]["timestamp"], kNow);
+  EXPECT_EQ(retry.body["digest"], reserved->digest.hex());
+  EXPECT_EQ(h.signer->signatures_made(), 1u);
+}
+
+// A different digest already reserved for this episodeHash: refused before the key is used.
+TEST(PipelineAccept, ConflictingReservationIsRefusedBeforeSigning) {
+  PipelineHarness h;
+  const std::string csv = walk_csv(62);
+  const Bytes32 other = keccak256(std::string_view("some other attestation"));
+  ASSERT_TRUE(h.registry->reserve_signing(registry::SigningKind::attestation, csv_hash(csv).view(), other, kNow - 5).ok());
+  const std::string before = h.state();
+  const Answer a = h.pipeline->submit_episode(h.request(csv));
+  EXPECT_EQ(a.status, 409);
+  EXPECT_EQ(a.body["error"], "signing_conflict");
+  EXPECT_EQ(h.signer->signatures_made(), 0u);
+  EXPECT_EQ(h.state(), before);
+}
+
+// A 0.67 s motion is spam (d < 1 s): 422 with reasons, one rejection record however often it comes.
+TEST(PipelineAccept, RejectionIsRecordedOnce) {
+  PipelineHarness h;
+  const std::string csv = walk_csv(21);
+  const Answer first = h.pipeline->submit_episode(h.request(csv));
+  ASSERT_EQ(first.status, 422) << first.body.dump();
+  EXPECT_EQ(first.body["error"], "rejected");
+  EXPECT_FALSE(first.body["reasons"].empty());
+  const Answer second = h.pipeline->submit_episode(h.request(csv));
+  EXPECT_EQ(second.status, 422);
+  EXPECT_EQ(h.count("SELECT COUNT(*) FROM episodes WHERE status = 'rejected'"), 1);
+  EXPECT_EQ(h.count("SELECT COUNT(*) FROM attestations"), 0);
+  EXPECT_EQ(h.signer->signatures_made(), 0u);
+}
+
+// Base capacity 0: still validated and attested, weight 0, reason over_capacity. The same embedding as a
+// stored one is (nearly) no novelty.
+TEST(PipelineAccept, OverCapacityIsAttestedWithWeightZero) {
+  GatewayConfig c = test_config();
+  c.registry.ledger.base_capacity = 0;
+  PipelineHarness h(c);
+  json req = h.request(walk_csv(63));
+  req["embedding"] = {1.0, 2.0};
+  const Answer a = h.pipeline->submit_episode(req);
+  ASSERT_EQ(a.status, 201) << a.body.dump();
+  const auto e = h.registry->eligibility(h.contributor.address()).value();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_TRUE(e[0].over_capacity);
+  EXPECT_EQ(e[0].weight, 0.0);
+  EXPECT_EQ(h.count("SELECT COUNT(*) FROM eligibility WHERE reasons LIKE '%over_capacity%'"), 1);
+  EXPECT_EQ(h.count("SELECT COUNT(*) FROM embeddings"), 1);
+
+  // A restarted pipeline rebuilds the index from the stored corpus: the same embedding is no novelty.
+  auto restarted = h.make_pipeline(h.signer);
+  json near = h.request(walk_csv(64));
+  near["embedding"] = {1.0, 2.0};
+  ASSERT_EQ(restarted->submit_episode(near).status, 201);
+  const auto e2 = h.registry->eligibility(h.contributor.address()).value();
+  ASSERT_EQ(e2.size(), 2u);
+  for (const auto& r : e2) {
+    if (r.episode_hash == csv_hash(walk_csv(64))) {
+      EXPECT_NEAR(r.novelty.value(), 0.0, 1e-6);
+      EXPECT_TRUE(r.near_duplicate);
+    }
+  }
+}
+
+}  // namespace
