@@ -61,8 +61,15 @@ TEST_F(LogTest, RootsAndProofsAtPastSizesMatchReference) {
 
 TEST_F(LogTest, DuplicateReturnsStoredAttestationAndRecordsNothing) {
   const auto first = accept(1);
-  // Same episodeHash again, even signed at another time: the stored attestation comes back.
-  const auto again = reserve_and_accept(*reg, make_request(1, oracle, cfg.domain, contributor, kTge + 5000)).value();
+  // Same episodeHash again, signed at another time: its digest cannot be reserved (one digest per
+  // episode, ever), and acceptance answers the stored attestation.
+  const auto later = make_request(1, oracle, cfg.domain, contributor, kTge + 5000);
+  EXPECT_EQ(reg->reserve_signing(SigningKind::attestation, later.attestation.episode_hash.view(),
+                                 eip712::digest(later.attestation, cfg.domain), kTge + 5000)
+                .error()
+                .code,
+            "signing_conflict");
+  const auto again = reg->accept_episode(later).value();
   EXPECT_TRUE(again.duplicate);
   EXPECT_EQ(again.stored.digest, first.stored.digest);
   EXPECT_EQ(again.stored.signatures, first.stored.signatures);
