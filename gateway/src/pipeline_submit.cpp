@@ -1,6 +1,7 @@
 // SPEC §2 steps 1–11 for one episode: parse, hash, provenance, duplicate and novelty, gate, quality, band,
 // then reserve → sign → accept (capacity, attestation, log, eligibility) and answer.
 #include <cmath>
+#include <type_traits>
 
 #include "episode_request.h"
 #include "han/eip712/oracle_types.h"
@@ -71,6 +72,16 @@ registry::GateMetrics metrics_of(const validator::GateResult& g) {
   return {g.survived, g.tracked_s, g.mpjpe_mm, g.foot_skate_cm_s, g.residual_g_mean, g.assist_g_mean};
 }
 
+// The gate's reasons as stored text (whatever the validator's reason type: text or {code, …}).
+template <typename R>
+std::string reason_text(const R& r) {
+  if constexpr (std::is_convertible_v<R, std::string>) {
+    return r;
+  } else {
+    return r.text();
+  }
+}
+
 eip712::MotionAttestation attestation_of(const Assessed& a, std::uint64_t timestamp) {
   eip712::MotionAttestation m;
   m.episode_hash = a.episode_hash;
@@ -137,14 +148,15 @@ Answer reject(const Pipeline::Impl& p, const Assessed& a) {
   r.quality = a.quality;
   r.novelty = a.novelty;
   r.band = 0;
-  r.reasons = a.gate.reasons.empty() ? std::vector<std::string>{"band_reject"} : a.gate.reasons;
+  for (const auto& why : a.gate.reasons) r.reasons.push_back(reason_text(why));
+  if (r.reasons.empty()) r.reasons.push_back("band_reject");
   r.recorded_at = p.now();
   if (auto s = p.deps.registry->record_rejection(r); !s) return answer_error(s.error());
   return Answer{422,
                 {{"error", "rejected"},
                  {"detail", "the physics gate rejected the motion"},
                  {"field", "motion"},
-                 {"reasons", r.reasons},
+                 {"reasons", a.gate.reasons.empty() ? json(r.reasons) : json(a.gate.reasons)},
                  {"band", 0},
                  {"metrics", physics_json(a.physics)}},
                 {}};

@@ -1,5 +1,7 @@
 // The episode pipeline end to end on the real gate and a real SQLite file: accept, duplicate, signing
 // record (retry after an interrupted attempt, conflicting digest), rejection, over capacity.
+#include <thread>
+
 #include "han/registry/merkle.h"
 #include "pipeline_fixture.h"
 
@@ -159,6 +161,27 @@ TEST(PipelineAccept, OverCapacityIsAttestedWithWeightZero) {
       EXPECT_TRUE(r.near_duplicate);
     }
   }
+}
+
+// The same episode from 8 threads at once: one gate run's attestation, one leaf, one signature ever made;
+// every answer carries the same digest (201 once, 200 for the rest).
+TEST(PipelineAccept, ConcurrentCopiesOfOneEpisodeSignOnce) {
+  PipelineHarness h;
+  const json req = h.request(walk_csv(65));
+  std::vector<Answer> answers(8);
+  std::vector<std::thread> threads;
+  for (auto& a : answers) threads.emplace_back([&] { a = h.pipeline->submit_episode(req); });
+  for (auto& t : threads) t.join();
+  int created = 0;
+  for (const auto& a : answers) {
+    ASSERT_TRUE(a.status == 201 || a.status == 200) << a.body.dump();
+    created += a.status == 201;
+    EXPECT_EQ(a.body["digest"], answers[0].body["digest"]);
+  }
+  EXPECT_EQ(created, 1);
+  EXPECT_EQ(h.signer->signatures_made(), 1u);
+  EXPECT_EQ(h.count("SELECT COUNT(*) FROM log_leaves"), 1);
+  EXPECT_EQ(h.count("SELECT COUNT(*) FROM eligibility"), 1);
 }
 
 }  // namespace
