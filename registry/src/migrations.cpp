@@ -98,10 +98,23 @@ CREATE TABLE api_keys(
   revoked INTEGER NOT NULL DEFAULT 0) WITHOUT ROWID;
 )sql";
 
-// ---- chain (issue 8): version 2, the publisher's state and the chain indexer's cursors ----
+// Version 2: rejections once per (episodeHash, validatorId); the novelty corpus (accepted episodes'
+// embeddings, float32 little-endian); signing reservations keep their (possibly empty) signatures column.
+constexpr const char* kV2 = R"sql(
+ALTER TABLE episodes ADD COLUMN validator_id BLOB CHECK(validator_id IS NULL OR length(validator_id) = 32);
+CREATE UNIQUE INDEX episodes_rejected_once ON episodes(episode_hash, validator_id) WHERE status = 'rejected';
+
+CREATE TABLE embeddings(
+  episode_hash BLOB PRIMARY KEY REFERENCES attestations(episode_hash),
+  task TEXT NOT NULL, dim INTEGER NOT NULL CHECK(dim > 0),
+  vector BLOB NOT NULL CHECK(length(vector) = 4 * dim)) WITHOUT ROWID;
+CREATE INDEX embeddings_by_task ON embeddings(task);
+)sql";
+
+// ---- chain (issue 8): version 3, the publisher's state and the chain indexer's cursors ----
 // One publication per checkpoint tree size; every signed transaction (the first and each fee-bumped
 // replacement, all with the publication's nonce) is recorded before it is sent, so a restart re-finds it.
-constexpr const char* kV2Chain = R"sql(
+constexpr const char* kV3Chain = R"sql(
 CREATE TABLE publications(
   tree_size INTEGER PRIMARY KEY, digest BLOB NOT NULL CHECK(length(digest) = 32),
   sender BLOB NOT NULL CHECK(length(sender) = 20), nonce INTEGER NOT NULL,
@@ -119,7 +132,7 @@ CREATE TABLE chain_cursors(name TEXT PRIMARY KEY, next_block INTEGER NOT NULL) W
 )sql";
 // ---- end chain ----
 
-constexpr const char* kMigrations[] = {kV1, kV2Chain};
+constexpr const char* kMigrations[] = {kV1, kV2, kV3Chain};
 
 int user_version(sql::Db& db) {
   auto& st = db.q("PRAGMA user_version");

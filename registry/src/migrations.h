@@ -5,7 +5,7 @@
 
 namespace han::registry {
 
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 /// Brings the schema to kSchemaVersion. Refuses (`schema_too_new`) a database from a newer release.
 Status migrate(sql::Db& db);

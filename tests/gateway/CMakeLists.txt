@@ -19,3 +19,10 @@ han_add_gtest(http_server_tests SOURCES test_http_server.cpp LIBS han::gateway_h
 han_add_gtest(hanctl_hostile_json_tests SOURCES test_cli_hostile_json.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hanctl_hostile_json_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(hanctl_hostile_json_tests hanctl)
+
+# The episode pipeline (gateway library): config, novelty and provenance without many gate runs (fast);
+# the accept paths on the real gate (slow: each gate run costs seconds).
+han_add_gtest(gateway_pipeline_tests SOURCES test_pipeline_config.cpp test_pipeline_novelty.cpp
+              test_pipeline_provenance.cpp LIBS han::gateway SQLite::SQLite3 LABELS fast)
+han_add_gtest(gateway_pipeline_accept_tests SOURCES test_pipeline_accept.cpp LIBS han::gateway SQLite::SQLite3
+              LABELS slow)
