@@ -81,9 +81,10 @@ Result<SecretString> read_password_file(const std::string& path) {
 Result<PrivateKey> load_keystore_file(const std::string& path, const SecretString& password) {
   auto text = read_private_file(path);
   if (!text) return text.error();
-  const nlohmann::json ks = nlohmann::json::parse(*text, nullptr, false);
-  if (ks.is_discarded()) return make_error("invalid_keystore", path + " is not valid JSON", "path");
-  auto key = eip712::decrypt_keystore(ks, password.view());
+  // The strict bounded reader: duplicate keys refused, nothing of the file echoed in the error.
+  auto ks = eip712::parse_json_strict(*text);
+  if (!ks) return make_error("invalid_keystore", path + " is not valid JSON", "path");
+  auto key = eip712::decrypt_keystore(*ks, password.view());
   if (!key) {
     const auto& e = key.error();
     return make_error(e.code, path + ": " + (e.field.empty() ? "" : e.field + ": ") + e.detail, e.field);
