@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <sstream>
 
+#include "han/eip712/json_strict.h"
+#include "han/eip712/keystore.h"
 #include "han/eip712/random.h"
 #include "secret_buffer.h"
 
