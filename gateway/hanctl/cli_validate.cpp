@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "han/validator/gate.h"
+#include "han/validator/gate_setup.h"
 #include "han/validator/motion_io.h"
 #include "han/validator/report.h"
 
@@ -19,7 +20,7 @@ namespace hv = han::validator;
 struct ValidateOptions {
   std::string file;
   std::string format;
-  double fps = 0;
+  std::optional<double> fps;  // given: passed on as is (0, -1 and NaN are refused, not replaced by 30)
   std::string robot = "unitree_g1";
   std::string robots_dir = HAN_ROBOTS_DIR;
   std::string config = hv::default_gate_config_path();
@@ -34,7 +35,7 @@ hv::Motion read_input(const ValidateOptions& o, const hv::Robot& robot) {
   hv::MotionLimits limits;
   limits.expected_joints = static_cast<int>(robot.profile.joints.size());
   limits.joint_names = robot.profile.joints;
-  auto m = hv::read_motion_file(o.file, format, o.fps > 0 ? std::optional<double>(o.fps) : std::nullopt, limits);
+  auto m = hv::read_motion_file(o.file, format, o.fps, limits);
   if (!m) throw ExitError{1, "cannot read motion " + o.file + ": " + describe(m.error())};
   return std::move(*m);
 }
@@ -52,14 +53,11 @@ void print_human(const hv::GateResult& r) {
 }
 
 void run_validate(const ValidateOptions& o) {
-  auto robot = hv::load_robot(o.robots_dir, o.robot);
-  if (!robot) throw ExitError{2, "cannot load robot " + o.robot + ": " + describe(robot.error())};
-  auto config = hv::load_gate_config(o.config);
-  if (!config) throw ExitError{2, "bad gate config: " + describe(config.error())};
-  if (o.assist && !(*o.assist >= 0 && *o.assist <= 10)) throw ExitError{2, "--assist must be in [0, 10]"};
-  const hv::Motion motion = read_input(o, *robot);
-  auto gate = hv::Gate::create(*robot, *config);
+  auto gate = hv::load_gate(o.robots_dir, o.robot, o.config);
   if (!gate) throw ExitError{2, describe(gate.error())};
+  if (o.assist && !(*o.assist >= 0 && *o.assist <= 10)) throw ExitError{2, "--assist must be in [0, 10]"};
+  const hv::Robot* robot = &gate->robot();
+  const hv::Motion motion = read_input(o, *robot);
   hv::GateOptions go;
   go.assist_budget = o.assist;
   go.keep_series = !o.report.empty();
