@@ -76,7 +76,7 @@ TEST_F(ReadOnlyPlace, FutureSchemaIsRefused) {
   ::chmod(folder.c_str(), 0755);
   sqlite3* raw = nullptr;
   ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA user_version = 2", nullptr, nullptr, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA user_version = 99", nullptr, nullptr, nullptr), SQLITE_OK);
   sqlite3_close(raw);
   auto reg = Registry::open_read_only(db);
   ASSERT_FALSE(reg.ok());
