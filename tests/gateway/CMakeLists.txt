@@ -10,6 +10,11 @@ han_add_gtest(hanctl_zoo_tests SOURCES test_cli_zoo.cpp LIBS han::validator LABE
 target_compile_definitions(hanctl_zoo_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(hanctl_zoo_tests hanctl)
 
+# --- HTTP server (g-http) ---
+# The transport in-process on a real socket with a real registry (episode work: a controllable backend).
+han_add_gtest(http_server_tests SOURCES test_http_server.cpp LIBS han::gateway_http Boost::headers LABELS fast)
+# --- end HTTP server ---
+
 # hanctl on hostile JSON (issue 9): --batch isolation, no echo of unparsable input, duplicate keys.
 han_add_gtest(hanctl_hostile_json_tests SOURCES test_cli_hostile_json.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hanctl_hostile_json_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
