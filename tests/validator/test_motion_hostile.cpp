@@ -135,5 +135,21 @@ TEST(MotionHostile, ParseErrorsDoNotQuoteTheInput) {
   EXPECT_EQ(r.error().detail.find("corr"), std::string::npos) << r.error().detail;
 }
 
+// Found by fuzz_motion_csv (tests/fuzz/corpus/motion_csv/finding_renormalise_twice.csv): a quaternion
+// renormalised once was 4.4e-16 from unit norm, renormalised again when the written motion was read back,
+// and the episodeHash changed. Validation must be idempotent.
+TEST(MotionHostile, RenormalisedQuaternionKeepsItsBitsWhenReadBack) {
+  Motion m = synthetic_motion(3);
+  m.frames[2].root_quat_wxyz = {0.9999944444495885, 0, 0, 0.0033333271604972566};  // ‖q‖² − 1 = 1.6e-11
+  auto once = validate_motion(m, {});
+  ASSERT_TRUE(once.ok());
+  auto csv = parse_motion_csv(write_motion_csv(*once), 30, {});
+  auto json = parse_motion_json(write_motion_json(*once), {});
+  ASSERT_TRUE(csv.ok());
+  ASSERT_TRUE(json.ok());
+  EXPECT_EQ(episode_hash(*csv), episode_hash(*once));
+  EXPECT_EQ(episode_hash(*json), episode_hash(*once));
+}
+
 }  // namespace
 }  // namespace han::validator

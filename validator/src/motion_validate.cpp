@@ -28,7 +28,9 @@ Status check_finite(const MotionFrame& f, std::size_t i) {
 }
 
 // Renormalises only when the norm is measurably off, so that a normalised quaternion keeps its bits
-// and validation is idempotent (the episodeHash of a written and re-read motion does not change).
+// and validation is idempotent (the episodeHash of a written and re-read motion does not change). The
+// bound is 1e-14, not a few ulps: dividing by the computed norm leaves ‖q‖² up to ~1.6e-15 from 1 (fuzz
+// finding: 4.4e-16 after one pass, renormalised again on re-reading, so the hash changed).
 Status normalise_quat(std::array<double, 4>& q, double tolerance, std::size_t i) {
   const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
   const double n = std::sqrt(n2);
@@ -36,7 +38,7 @@ Status normalise_quat(std::array<double, 4>& q, double tolerance, std::size_t i)
     return make_error("motion_bad_quaternion",
                       "root quaternion norm " + std::to_string(n) + " is not 1 within tolerance",
                       frame_field(i, "root_quat_wxyz"));
-  if (std::abs(n2 - 1.0) > 4e-16)
+  if (std::abs(n2 - 1.0) > 1e-14)
     for (double& c : q) c /= n;
   return ok_status();
 }
