@@ -7,3 +7,7 @@ foreach(src ${HAN_BENCH_SOURCES})
                                         PkgConfig::SECP256K1)
   target_compile_definitions(${name} PRIVATE HAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
+
+# bench_gateway drives the real HTTP server (g-http): the gateway libraries and the test HTTP client.
+target_link_libraries(bench_gateway PRIVATE han::gateway han::gateway_http Boost::headers)
+target_include_directories(bench_gateway PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)

@@ -19,6 +19,10 @@ void register_motion_commands(CLI::App& app);
 void register_validate_commands(CLI::App& app);
 /// zoo: writes the labelled motion zoo (cli_zoo.cpp).
 void register_zoo_commands(CLI::App& app);
+/// serve: the HTTP gateway (cli_serve.cpp).
+void register_serve_commands(CLI::App& app);
+/// apikey create|revoke (cli_apikey.cpp).
+void register_apikey_commands(CLI::App& app);
 
 /// One line for a library error: "code at field: detail".
 inline std::string describe(const han::Error& e) {

@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   hanctl::register_motion_commands(app);
   hanctl::register_validate_commands(app);
   hanctl::register_zoo_commands(app);
+  hanctl::register_serve_commands(app);
+  hanctl::register_apikey_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

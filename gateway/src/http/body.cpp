@@ -1,6 +1,7 @@
 #include "body.h"
 
-#include <array>
+#include "han/gateway/pipeline.h"
+
 #include <charconv>
 
 namespace han::gateway::http {
@@ -74,20 +75,6 @@ Got<Address> address_param(const Request& req, const std::string& key) {
   auto addr = Address::parse(req.params.at(key));
   if (!addr) return error_answer(400, "invalid_address", "not an address: " + addr.error().detail, key);
   return *addr;
-}
-
-int status_for(const Error& e) {
-  static const std::array<const char*, 10> kConflicts = {
-      "lock_exists", "no_lock", "lock_expired", "lock_not_expired", "unlock_not_later", "device_already_bound",
-      "event_id_conflict", "signing_conflict", "key_id_exists", "out_of_order"};
-  for (const char* c : kConflicts) {
-    if (e.code == c) return 409;
-  }
-  if (e.code == "unauthorized" || e.code == "invalid_binding_signature") return 401;
-  if (e.code == "claims_disabled") return 403;
-  if (e.code == "db_busy") return 503;
-  if (e.code.rfind("db_", 0) == 0 || e.code == "read_only" || e.code == "schema_too_new") return 500;
-  return 400;
 }
 
 Answer library_error(const Error& e) {

@@ -38,9 +38,7 @@ Got<std::uint64_t> u64_query(const Request& req, const std::string& key, std::op
 /// A path segment as an address (field = the segment's name).
 Got<Address> address_param(const Request& req, const std::string& key);
 
-/// The HTTP status of a library error, by its stable code (state conflicts 409, auth 401/403, storage 503/500).
-int status_for(const Error& e);
-/// error_answer(status_for(e), e).
+/// error_answer(status_for(e), e) (pipeline.h's one table of codes), with Retry-After on 503.
 Answer library_error(const Error& e);
 
 }  // namespace han::gateway::http

@@ -2,6 +2,7 @@
 // hand a checked value to the registry, which owns every rule.
 #include "body.h"
 #include "han/eip712/oracle_types.h"
+#include "han/gateway/log_json.h"
 #include "routes.h"
 
 namespace han::gateway::http {
@@ -125,12 +126,6 @@ Answer credits_read(const registry::Registry& reg, const RouteContext& ctx, cons
                  {"creditsBought", totals->credits_bought}, {"hanSpent", to_decimal(totals->han_spent)},
                  {"hanBurned", to_decimal(totals->han_burned)}, {"hanSunk", to_decimal(totals->han_sunk)}},
                 {}};
-}
-
-json physics_json(const eip712::PhysicsMetrics& p) {
-  return {{"survived", p.survived}, {"trackedMs", p.tracked_ms}, {"mpjpeMicrometers", p.mpjpe_micrometers},
-          {"footSkateMicrometersPerSecond", p.foot_skate_micrometers_per_second}, {"residualBps", p.residual_bps},
-          {"assistBps", p.assist_bps}};
 }
 
 json record_json(const registry::EligibilityRecord& r) {

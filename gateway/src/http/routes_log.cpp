@@ -1,6 +1,6 @@
 // Public log reads: entries, inclusion and consistency proofs (the documents of `hanctl log prove`).
 #include "body.h"
-#include "han/gateway/http/proof_json.h"
+#include "han/gateway/log_json.h"
 #include "han/registry/merkle.h"
 #include "routes.h"
 
@@ -41,9 +41,11 @@ Answer inclusion(const registry::Registry& reg, const Request& req) {
     if (auto* a = refusal(s)) return *a;
     size = std::get<std::uint64_t>(s);
   }
-  auto doc = inclusion_proof_json(reg, std::get<std::uint64_t>(index), size);
-  if (!doc) return library_error(doc.error());
-  return Answer{200, std::move(*doc), {}};
+  auto proof = reg.inclusion_proof(std::get<std::uint64_t>(index), size);
+  if (!proof) return library_error(proof.error());
+  auto root = reg.log_root(proof->tree_size);
+  if (!root) return library_error(root.error());
+  return Answer{200, inclusion_proof_json(*proof, *root), {}};
 }
 
 Answer consistency(const registry::Registry& reg, const Request& req) {
@@ -51,9 +53,14 @@ Answer consistency(const registry::Registry& reg, const Request& req) {
   if (auto* a = refusal(from)) return *a;
   auto to = u64_query(req, "to", std::nullopt);
   if (auto* a = refusal(to)) return *a;
-  auto doc = consistency_proof_json(reg, std::get<std::uint64_t>(from), std::get<std::uint64_t>(to));
-  if (!doc) return library_error(doc.error());
-  return Answer{200, std::move(*doc), {}};
+  const std::uint64_t m = std::get<std::uint64_t>(from), n = std::get<std::uint64_t>(to);
+  auto proof = reg.consistency_proof(m, n);
+  if (!proof) return library_error(proof.error());
+  auto root1 = reg.log_root(m);
+  if (!root1) return library_error(root1.error());
+  auto root2 = reg.log_root(n);
+  if (!root2) return library_error(root2.error());
+  return Answer{200, consistency_proof_json(m, n, *root1, *root2, *proof), {}};
 }
 
 }  // namespace

@@ -1,0 +1,90 @@
+// hanctl apikey create|revoke: API keys for the HTTP gateway (SPEC §9 roles). The registry keeps only
+// a SHA-256 of each key; the secret is printed once, on stdout, and nowhere else.
+#include <iostream>
+
+#include "commands.h"
+#include "han/eip712/random.h"
+#include "han/eip712/secp256k1.h"
+#include "han/gateway/pipeline.h"
+
+namespace hanctl {
+
+namespace {
+
+struct ApiKeyOptions {
+  std::string data_dir, config, role, id;
+};
+
+std::optional<han::registry::Role> parse_role(const std::string& s) {
+  for (auto r : {han::registry::Role::ingest, han::registry::Role::indexer, han::registry::Role::auditor,
+                 han::registry::Role::admin}) {
+    if (han::registry::role_name(r) == s) return r;
+  }
+  return std::nullopt;
+}
+
+// The random part as hex: 256 bits from the OS CSPRNG.
+std::string random_hex(std::size_t bytes) {
+  std::vector<std::uint8_t> raw(bytes);
+  han::random_bytes(raw);
+  std::string hex = han::to_hex(raw).substr(2);
+  han::secure_wipe(raw.data(), raw.size());
+  return hex;
+}
+
+han::gateway::GatewayHandle open(const ApiKeyOptions& o) {
+  auto config = han::gateway::load_gateway_config(o.config);
+  if (!config) throw ExitError{2, describe(config.error())};
+  auto gw = han::gateway::open_gateway(o.data_dir, *config);
+  if (!gw) throw ExitError{2, describe(gw.error())};
+  for (const auto& note : gw->notes) std::cerr << "apikey: " << note << "\n";
+  return std::move(*gw);
+}
+
+std::uint64_t now_s() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::seconds>(
+                                        std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+void create(const ApiKeyOptions& o) {
+  const auto role = parse_role(o.role);
+  if (!role) throw ExitError{2, "--role must be ingest, indexer, auditor or admin"};
+  auto gw = open(o);
+  const std::string id = o.id.empty() ? "key-" + random_hex(6) : o.id;
+  std::string secret = "han_" + random_hex(32);
+  const auto added = gw.registry->add_api_key(id, *role, secret, now_s());
+  if (!added) {
+    han::secure_wipe(secret.data(), secret.size());
+    throw ExitError{2, describe(added.error())};
+  }
+  std::cerr << "apikey: created " << id << " (role " << o.role << "); the key is shown once, below\n";
+  std::cout << secret << std::endl;
+  han::secure_wipe(secret.data(), secret.size());
+}
+
+void revoke(const ApiKeyOptions& o) {
+  auto gw = open(o);
+  if (auto s = gw.registry->revoke_api_key(o.id); !s) throw ExitError{1, describe(s.error())};
+  std::cerr << "apikey: revoked " << o.id << "\n";
+}
+
+}  // namespace
+
+void register_apikey_commands(CLI::App& app) {
+  auto opts = std::make_shared<ApiKeyOptions>();
+  auto* group = app.add_subcommand("apikey", "API keys of the HTTP gateway (roles ingest, indexer, auditor, admin)");
+  group->require_subcommand(1);
+  auto* c = group->add_subcommand("create", "Create a key; prints the secret once on stdout");
+  c->add_option("--data-dir", opts->data_dir, "The gateway's data folder")->required();
+  c->add_option("--role", opts->role, "ingest | indexer | auditor | admin")->required();
+  c->add_option("--id", opts->id, "A name for the key (default: random)");
+  c->add_option("--config", opts->config, "Gateway config (TOML; default config/gateway.toml)");
+  c->callback([opts] { create(*opts); });
+  auto* r = group->add_subcommand("revoke", "Revoke a key by its id");
+  r->add_option("--data-dir", opts->data_dir, "The gateway's data folder")->required();
+  r->add_option("--id", opts->id, "The key's id")->required();
+  r->add_option("--config", opts->config, "Gateway config (TOML; default config/gateway.toml)");
+  r->callback([opts] { revoke(*opts); });
+}
+
+}  // namespace hanctl

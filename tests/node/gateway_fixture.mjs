@@ -1,0 +1,101 @@
+// Shared by the HTTP end-to-end tests: a real `hanctl serve` on a free loopback port (port 0, the port
+// read from its `listening on` line) with a temporary data dir and API keys made by `hanctl apikey create`,
+// the database's row counts through the sqlite3 CLI, an independent RFC 9162 inclusion verifier, checks.
+import { spawn, execFileSync } from "node:child_process";
+import { createHash } from "node:crypto";
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+
+export const ROOT = new URL("../..", import.meta.url).pathname;
+export const WALK_CSV = path.join(ROOT, "robots/unitree_g1/samples/walk_0.5.csv");
+
+let failures = 0;
+export function check(cond, what) {
+  if (cond) return;
+  failures++;
+  console.error(`FAIL: ${what}`);
+}
+export function finish(name) {
+  if (failures) { console.error(`${name}: ${failures} check(s) failed`); process.exit(1); }
+  console.log(`${name}: ok`);
+}
+
+/// The first `frames` rows of a CSV motion (short motions keep gate runs cheap).
+export function csvFrames(csv, frames) {
+  return csv.split("\n").filter((l) => l.trim()).slice(0, frames).join("\n") + "\n";
+}
+
+export async function startGateway(hanctl, { env = {}, roles = ["ingest", "admin"] } = {}) {
+  const dataDir = fs.mkdtempSync(path.join(os.tmpdir(), "han_e2e_"));
+  const fullEnv = { ...process.env, ...env };
+  const keys = {}, keyList = [];  // keys: the first key of each role; keyList: every key, in order
+  for (const role of roles) {
+    const out = execFileSync(hanctl, ["apikey", "create", "--data-dir", dataDir, "--role", role], { env: fullEnv, stdio: ["ignore", "pipe", "pipe"] });
+    const key = out.toString().trim();
+    keys[role] ??= key;
+    keyList.push({ role, key });
+  }
+  const proc = spawn(hanctl, ["serve", "--data-dir", dataDir, "--listen", "127.0.0.1:0"], { env: fullEnv, stdio: ["ignore", "pipe", "pipe"] });
+  let stderr = "";
+  proc.stderr.on("data", (d) => { stderr += d; if (stderr.length > 1 << 20) stderr = stderr.slice(-65536); });
+  const exited = new Promise((resolve) => proc.on("exit", (code, signal) => resolve({ code, signal })));
+  const { base, oracle } = await new Promise((resolve, reject) => {
+    let out = "";
+    const timer = setTimeout(() => reject(new Error(`serve did not become ready:\n${stderr}`)), 120000);
+    proc.stdout.on("data", (d) => {
+      out += d;
+      const m = out.match(/listening on (http:\/\/[0-9.]+:[0-9]+)/);
+      const o = out.match(/oracle (0x[0-9a-fA-F]{40})/);
+      if (m && o) { clearTimeout(timer); resolve({ base: m[1], oracle: o[1] }); }
+    });
+    proc.on("exit", () => { clearTimeout(timer); reject(new Error(`serve exited early:\n${stderr}`)); });
+  });
+  const db = path.join(dataDir, "han-gateway", "registry.db");
+  return {
+    base, oracle, keys, keyList, dataDir, db, pid: proc.pid,
+    stderr: () => stderr,
+    /// SIGTERM, then the exit status; the data dir is removed unless `keep`.
+    async stop({ keep = false } = {}) {
+      proc.kill("SIGTERM");
+      const r = await exited;
+      if (!keep) fs.rmSync(dataDir, { recursive: true, force: true });
+      return r;
+    },
+  };
+}
+
+/// Row count of every table (sqlite3 CLI, read-only while the server runs).
+export function rowCounts(db) {
+  const sql = (q) => execFileSync("sqlite3", ["-readonly", db, q]).toString().trim();
+  const tables = sql("SELECT name FROM sqlite_master WHERE type='table' ORDER BY name").split("\n").filter(Boolean);
+  const out = {};
+  for (const t of tables) out[t] = Number(sql(`SELECT count(*) FROM "${t}"`));
+  return out;
+}
+
+export function metricValue(text, name) {
+  const line = text.split("\n").find((l) => l.startsWith(name + " ") || l.startsWith(name + "{") && l.includes("} "));
+  return line === undefined ? undefined : Number(line.split(" ").pop());
+}
+
+// RFC 9162 §2.1.3.2, written from the RFC alone (independent of the project's verifier).
+const sha256 = (...parts) => createHash("sha256").update(Buffer.concat(parts)).digest();
+const hex = (s) => Buffer.from(s.replace(/^0x/, ""), "hex");
+export const leafHashOf = (digestHex) => "0x" + sha256(Buffer.from([0]), hex(digestHex)).toString("hex");
+export function rootFromInclusion(index, size, leafHashHex, proofHex) {
+  if (index >= size) throw new Error("index beyond size");
+  let fn = BigInt(index), sn = BigInt(size - 1), r = hex(leafHashHex);
+  for (const p of proofHex.map(hex)) {
+    if (sn === 0n) throw new Error("proof too long");
+    if ((fn & 1n) === 1n || fn === sn) {
+      r = sha256(Buffer.from([1]), p, r);
+      if ((fn & 1n) === 0n) while ((fn & 1n) === 0n && fn !== 0n) { fn >>= 1n; sn >>= 1n; }
+    } else {
+      r = sha256(Buffer.from([1]), r, p);
+    }
+    fn >>= 1n; sn >>= 1n;
+  }
+  if (sn !== 0n) throw new Error("proof too short");
+  return "0x" + r.toString("hex");
+}
