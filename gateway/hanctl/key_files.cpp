@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "han/eip712/json_strict.h"
 
 namespace hanctl {
 namespace fs = std::filesystem;
@@ -51,11 +52,9 @@ std::string read_input(const std::string& file) {
 }
 
 nlohmann::json read_json(const std::string& file) {
-  try {
-    return nlohmann::json::parse(read_input(file));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ExitError{2, (file == "-" ? std::string("stdin") : file) + ": invalid JSON: " + e.what()};
-  }
+  auto doc = han::eip712::parse_json_strict(read_input(file));  // its errors never quote the input
+  if (!doc) throw ExitError{2, (file == "-" ? std::string("stdin") : file) + ": invalid JSON: " + describe(doc.error())};
+  return std::move(*doc);
 }
 
 }  // namespace hanctl

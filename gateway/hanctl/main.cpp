@@ -7,10 +7,13 @@ int main(int argc, char** argv) {
   CLI::App app{"hanctl — Humanoid Network oracle gateway tools"};
   app.require_subcommand(1);
   hanctl::register_crypto_commands(app);
+  hanctl::register_eval_commands(app);
   hanctl::register_log_commands(app);
   hanctl::register_motion_commands(app);
   hanctl::register_validate_commands(app);
   hanctl::register_zoo_commands(app);
+  hanctl::register_chain_commands(app);
+  hanctl::register_audit_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

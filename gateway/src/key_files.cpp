@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <sstream>
 
+#include "han/eip712/json_strict.h"
 #include "han/eip712/random.h"
 #include "secret_buffer.h"
 
@@ -81,9 +82,9 @@ Result<SecretString> read_password_file(const std::string& path) {
 Result<PrivateKey> load_keystore_file(const std::string& path, const SecretString& password) {
   auto text = read_private_file(path);
   if (!text) return text.error();
-  const nlohmann::json ks = nlohmann::json::parse(*text, nullptr, false);
-  if (ks.is_discarded()) return make_error("invalid_keystore", path + " is not valid JSON", "path");
-  auto key = eip712::decrypt_keystore(ks, password.view());
+  auto ks = eip712::parse_json_strict(*text);  // duplicate keys refused; errors never quote the input
+  if (!ks) return make_error("invalid_keystore", path + " is not valid JSON: " + ks.error().detail, "path");
+  auto key = eip712::decrypt_keystore(*ks, password.view());
   if (!key) {
     const auto& e = key.error();
     return make_error(e.code, path + ": " + (e.field.empty() ? "" : e.field + ": ") + e.detail, e.field);

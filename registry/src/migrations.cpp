@@ -98,9 +98,30 @@ CREATE TABLE api_keys(
   revoked INTEGER NOT NULL DEFAULT 0) WITHOUT ROWID;
 )sql";
 
-// Version 2: rejections once per (episodeHash, validatorId); the novelty corpus (accepted episodes'
+// ---- chain (issue 8): version 2, the publisher's state and the chain indexer's cursors ----
+// One publication per checkpoint tree size; every signed transaction (the first and each fee-bumped
+// replacement, all with the publication's nonce) is recorded before it is sent, so a restart re-finds it.
+constexpr const char* kV2Chain = R"sql(
+CREATE TABLE publications(
+  tree_size INTEGER PRIMARY KEY, digest BLOB NOT NULL CHECK(length(digest) = 32),
+  sender BLOB NOT NULL CHECK(length(sender) = 20), nonce INTEGER NOT NULL,
+  status TEXT NOT NULL CHECK(status IN ('pending', 'mined', 'confirmed', 'reverted')),
+  tx_hash BLOB, block_number INTEGER, created_at INTEGER NOT NULL, updated_at INTEGER NOT NULL,
+  UNIQUE(sender, nonce));
+CREATE TABLE publication_attempts(
+  id INTEGER PRIMARY KEY, tx_hash BLOB NOT NULL UNIQUE CHECK(length(tx_hash) = 32),
+  tree_size INTEGER NOT NULL REFERENCES publications(tree_size), raw BLOB NOT NULL,
+  max_fee TEXT NOT NULL, priority_fee TEXT NOT NULL, created_at INTEGER NOT NULL);
+CREATE INDEX publication_attempts_by_size ON publication_attempts(tree_size, id);
+CREATE TABLE sender_nonces(sender BLOB PRIMARY KEY CHECK(length(sender) = 20), next_nonce INTEGER NOT NULL)
+  WITHOUT ROWID;
+CREATE TABLE chain_cursors(name TEXT PRIMARY KEY, next_block INTEGER NOT NULL) WITHOUT ROWID;
+)sql";
+// ---- end chain ----
+
+// Version 3: rejections once per (episodeHash, validatorId); the novelty corpus (accepted episodes'
 // embeddings, float32 little-endian); signing reservations keep their (possibly empty) signatures column.
-constexpr const char* kV2 = R"sql(
+constexpr const char* kV3 = R"sql(
 ALTER TABLE episodes ADD COLUMN validator_id BLOB CHECK(validator_id IS NULL OR length(validator_id) = 32);
 CREATE UNIQUE INDEX episodes_rejected_once ON episodes(episode_hash, validator_id) WHERE status = 'rejected';
 
@@ -111,7 +132,7 @@ CREATE TABLE embeddings(
 CREATE INDEX embeddings_by_task ON embeddings(task);
 )sql";
 
-constexpr const char* kMigrations[] = {kV1, kV2};
+constexpr const char* kMigrations[] = {kV1, kV2Chain, kV3};
 
 int user_version(sql::Db& db) {
   auto& st = db.q("PRAGMA user_version");
@@ -138,6 +159,21 @@ Status migrate(sql::Db& db) {
       db.exec(("PRAGMA user_version = " + std::to_string(target)).c_str());
       txn.commit();
     }
+  } catch (const sql::DbFailure& failure) {
+    return failure.error;
+  }
+  return ok_status();
+}
+
+Status check_schema_version(sql::Db& db) {
+  try {
+    const int current = user_version(db);
+    if (current > kSchemaVersion)
+      return make_error("schema_too_new", "database schema " + std::to_string(current) + " is newer than " +
+                                              std::to_string(kSchemaVersion) + ": use the release that wrote it");
+    if (current < kSchemaVersion)
+      return make_error("not_a_registry", "database schema " + std::to_string(current) + " is not a registry's " +
+                                              std::to_string(kSchemaVersion));
   } catch (const sql::DbFailure& failure) {
     return failure.error;
   }

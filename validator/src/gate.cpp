@@ -32,7 +32,7 @@ bool valid_budget(double b) { return std::isfinite(b) && b >= 0 && b <= 10; }
 
 Stage1Summary summarize(const Stage1Result& s1) {
   Stage1Summary s;
-  s.kinematic_violations = s1.reasons;
+  for (const auto& v : s1.violations) s.kinematic_violations.push_back(v.as_reason());
   s.residual_g_mean = s1.residual_g_mean;
   s.residual_g_peak = s1.residual_g_peak;
   s.foot_skate_cm_s = s1.foot_skate_cm_s;
@@ -42,10 +42,10 @@ Stage1Summary summarize(const Stage1Result& s1) {
   return s;
 }
 
-std::string fall_text(const Stage2Result& s2) {
+Reason fall_reason(const Stage2Result& s2) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%s at %.3f s", s2.fall_reason.c_str(), s2.tracked_s);
-  return buf;
+  return {"fall", s2.tracked_s, s2.duration_s, buf};
 }
 
 void copy_stage2(const Stage2Result& s2, GateResult& r) {
@@ -78,7 +78,7 @@ void apply_bands(const BandConfig& bc, GateResult& r) {
   r.band_name = v.name;
   r.multiplier = v.multiplier;
   r.reasons = std::move(v.reasons);
-  if (!r.survived) r.reasons.push_back(fall_text(r.stage2));
+  if (!r.survived) r.reasons.push_back(fall_reason(r.stage2));
 }
 
 }  // namespace
@@ -107,6 +107,7 @@ ValidatorIdParts Gate::compute_validator_id(double assist_budget) const {
       {"controller", {{"name", ctl->name()}, {"params", ctl->params()}}},
       {"assist_budget", assist_budget},
       {"timestep_s", robot_.model->opt.timestep},
+      {"reference_smoothing_s", config_.tracker.reference_smoothing_s},
       {"fall", to_json(config_.fall)},
       {"bands", to_json(config_.bands)},
       {"stage1", to_json(config_.stage1)}};
@@ -133,7 +134,7 @@ Result<GateResult> Gate::run_unguarded(const Motion& motion, const GateOptions& 
   const mjModel* m = robot_.model.get();
   auto s1 = run_stage1(robot_, motion, config_.stage1);
   if (!s1) return s1.error();
-  auto ref = build_tracking_reference(robot_, m, motion, *s1, config_.stage1);
+  auto ref = build_tracking_reference(robot_, m, motion, *s1, config_.stage1, config_.tracker.reference_smoothing_s);
   if (!ref) return ref.error();
   const double budget = options.assist_budget.value_or(config_.tracker.assist_budget);
   auto controller = controller_->make(robot_, budget);
