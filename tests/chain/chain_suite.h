@@ -77,7 +77,7 @@ class ChainE2E : public ::testing::Test {
       const auto domain = config(contract).domain;
       auto req = make_request(seed * 1000 + i, g->oracles[0], domain, contributor, registry::testing::kTge + 10);
       req.signatures.push_back(sign_digest(g->oracles[1], eip712::digest(req.attestation, domain)));
-      EXPECT_TRUE(reg->accept_episode(req).ok());
+      EXPECT_TRUE(registry::testing::reserve_and_accept(*reg, req).ok());
     }
     return reg;
   }

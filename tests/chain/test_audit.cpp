@@ -197,7 +197,7 @@ TEST_F(Audit, ZDifferingOnChainAnchor) {
     auto req = registry::testing::make_request(4099, g->oracles[0], config(base->proof_registry).domain,
                                                PrivateKey::generate().address(), registry::testing::kTge + 10);
     req.signatures.push_back(sign_digest(g->oracles[2], eip712::digest(req.attestation, config(base->proof_registry).domain)));
-    ASSERT_TRUE(reg->accept_episode(req).ok());
+    ASSERT_TRUE(registry::testing::reserve_and_accept(*reg, req).ok());
     ASSERT_TRUE(reg->make_checkpoint(now(), quorum_signer({0, 1})).ok());
   }
   EXPECT_TRUE(run(db).ok()) << "before the foreign anchor: " << listing(run(db));
