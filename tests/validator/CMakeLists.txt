@@ -1,8 +1,8 @@
 # Tests for validator/ (see tests/CMakeLists.txt for han_add_gtest).
 han_add_gtest(test_robot_profile SOURCES test_robot_profile.cpp LIBS han::validator LABELS fast)
-han_add_gtest(test_robot_fidelity SOURCES test_robot_fidelity.cpp LIBS han::validator LABELS fast)
+han_add_gtest(test_robot_fidelity SOURCES test_robot_fidelity.cpp test_robot_dynamics.cpp LIBS han::validator LABELS fast)
 han_add_gtest(test_robot_stand SOURCES test_robot_stand.cpp LIBS han::validator LABELS fast)
-han_add_gtest(validator_motion_io_tests SOURCES test_motion_io.cpp LIBS han::validator)
+han_add_gtest(validator_motion_io_tests SOURCES test_motion_io.cpp test_motion_hostile.cpp LIBS han::validator)
 han_add_gtest(validator_motion_resample_tests SOURCES test_motion_resample.cpp LIBS han::validator)
 han_add_gtest(validator_nnls_tests SOURCES test_nnls.cpp LIBS han::validator)
 han_add_gtest(validator_stage1_tests SOURCES test_stage1.cpp LIBS han::validator)
@@ -17,3 +17,6 @@ han_add_gtest(test_zoo_confusion SOURCES test_zoo_confusion.cpp LIBS han::valida
 han_add_gtest(test_gate_cli SOURCES test_gate_cli.cpp LIBS han::validator LABELS fast)
 target_compile_definitions(test_gate_cli PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(test_gate_cli hanctl)
+han_add_gtest(test_eval SOURCES test_eval.cpp LIBS han::validator LABELS fast)
+target_compile_definitions(test_eval PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
+add_dependencies(test_eval hanctl)
