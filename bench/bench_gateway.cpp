@@ -51,7 +51,7 @@ double parallel(unsigned threads, std::size_t jobs, F job) {
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < threads; ++t) {
     pool.emplace_back([&] {
-      for (std::size_t i; (i = next++) < jobs;) job(i);
+      for (std::size_t i = 0; (i = next++) < jobs;) job(i);
     });
   }
   for (auto& t : pool) t.join();
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     for (int t = 0; t < 4; ++t) {
       clients.emplace_back([&] {
         han::test::HttpClient c("127.0.0.1", server->port());
-        for (std::size_t i; (i = next++) < reads;) {
+        for (std::size_t i = 0; (i = next++) < reads;) {
           const std::string path = what[4] == 'a' ? "/v1/attestations/" + hashes[i % hashes.size()] : std::string(what);
           (void)c.get(path);
         }

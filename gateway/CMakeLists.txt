@@ -30,7 +30,7 @@ add_library(han_gateway_http ${HAN_HTTP_SOURCES})
 add_library(han::gateway_http ALIAS han_gateway_http)
 target_include_directories(han_gateway_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/http)
-target_link_libraries(han_gateway_http PUBLIC han::registry han::validator nlohmann_json::nlohmann_json
+target_link_libraries(han_gateway_http PUBLIC han::gateway han::registry han::validator nlohmann_json::nlohmann_json
                                        PRIVATE prometheus-cpp::core spdlog::spdlog Boost::headers Threads::Threads)
 target_link_libraries(hanctl PRIVATE han::gateway_http)
 # --- end HTTP server ---

@@ -1,6 +1,8 @@
 // hanctl apikey create|revoke: API keys for the HTTP gateway (SPEC §9 roles). The registry keeps only
 // a SHA-256 of each key; the secret is printed once, on stdout, and nowhere else.
+#include <chrono>
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "han/eip712/random.h"

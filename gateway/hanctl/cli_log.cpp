@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "han/gateway/log_json.h"
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
 #include "han/registry/proof_document.h"
@@ -37,12 +38,6 @@ std::unique_ptr<han::registry::Registry> open_db(const std::string& path) {
   return take(han::registry::Registry::open_read_only(path));
 }
 
-json hashes(const std::vector<Bytes32>& v) {
-  json out = json::array();
-  for (const auto& h : v) out.push_back(h.hex());
-  return out;
-}
-
 struct Options {
   std::string db;
   std::optional<std::uint64_t> size, index, from, to;
@@ -60,18 +55,14 @@ void prove(const Options& o) {
   auto reg = open_db(o.db);
   if (o.index) {
     const auto p = take(reg->inclusion_proof(*o.index, o.size));
-    std::cout << json{{"type", "inclusion"}, {"leaf_index", p.index}, {"tree_size", p.tree_size},
-                      {"leaf_hash", p.leaf_hash.hex()}, {"root", take(reg->log_root(p.tree_size)).hex()},
-                      {"proof", hashes(p.proof)}}
-                     .dump(2)
-              << "\n";
+    // The same document GET /v1/log/proof/inclusion serves (han/gateway/log_json.h).
+    std::cout << han::gateway::inclusion_proof_json(p, take(reg->log_root(p.tree_size))).dump(2) << "\n";
     return;
   }
   if (!o.from || !o.to) throw ExitError{2, "give --index I, or --from M --to N"};
   const auto proof = take(reg->consistency_proof(*o.from, *o.to));
-  std::cout << json{{"type", "consistency"}, {"size1", *o.from}, {"size2", *o.to},
-                    {"root1", take(reg->log_root(*o.from)).hex()}, {"root2", take(reg->log_root(*o.to)).hex()},
-                    {"proof", hashes(proof)}}
+  std::cout << han::gateway::consistency_proof_json(*o.from, *o.to, take(reg->log_root(*o.from)),
+                                                    take(reg->log_root(*o.to)), proof)
                    .dump(2)
             << "\n";
 }
