@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   hanctl::register_zoo_commands(app);
   hanctl::register_chain_commands(app);
   hanctl::register_audit_commands(app);
+  hanctl::register_serve_commands(app);
+  hanctl::register_apikey_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -83,9 +83,8 @@ Result<SecretString> read_password_file(const std::string& path) {
 Result<PrivateKey> load_keystore_file(const std::string& path, const SecretString& password) {
   auto text = read_private_file(path);
   if (!text) return text.error();
-  // The strict bounded reader: duplicate keys refused, nothing of the file echoed in the error.
-  auto ks = eip712::parse_json_strict(*text);
-  if (!ks) return make_error("invalid_keystore", path + " is not valid JSON", "path");
+  auto ks = eip712::parse_json_strict(*text);  // duplicate keys refused; errors never quote the input
+  if (!ks) return make_error("invalid_keystore", path + " is not valid JSON: " + ks.error().detail, "path");
   auto key = eip712::decrypt_keystore(*ks, password.view());
   if (!key) {
     const auto& e = key.error();
