@@ -183,6 +183,46 @@ TEST_F(ChainE2E, VeLockAndCreditPurchaseReachTheLedgers) {
   EXPECT_EQ(reg->contributor_totals(user.address()).value().credits_bought, 3u);
 }
 
+/// eth_call from `from`: true when it reverts with the custom error `error_signature`.
+bool reverts_with(const PrivateKey& from, const Address& to, std::string_view contract, std::string_view function,
+                  const std::vector<abi::AbiValue>& args, std::string_view error_signature) {
+  auto& rpc = *g->rpc;
+  auto data = chain::contract_function(contract, function).value().encode_call(args).value();
+  if (rpc.eth_call({from.address(), to, data, 0}).ok()) return false;
+  const auto sel = abi::selector(error_signature);
+  const auto& got = rpc.last_error_data();
+  return got.size() >= 4 && std::equal(sel.begin(), sel.end(), got.begin());
+}
+
+TEST_F(ChainE2E, ContractsRefuseWhatTheLedgersRefuse) {
+  auto& rpc = *g->rpc;
+  PrivateKey user = PrivateKey::generate();
+  fund(rpc, user.address());
+  const uint256 han("1000000000000000000");
+  transact_sig(rpc, g->deployer, g->token, "mint(address,uint256)", {addr_v(user.address()), uint_v(han * 10)});
+  transact_sig(rpc, user, g->token, "approve(address,uint256)", {addr_v(g->vault), uint_v(han * 10)});
+  const std::uint64_t t = block_time(rpc);
+  EXPECT_TRUE(reverts_with(user, g->vault, "VeHanVault", "createLock", {uint_v(han), uint_v(t + 5 * 365 * 86400)},
+                           "UnlockTooFar()"));
+  EXPECT_TRUE(reverts_with(user, g->vault, "VeHanVault", "createLock", {uint_v(0), uint_v(t + 3 * registry::kWeek)},
+                           "ZeroAmount()"));
+  transact(rpc, user, g->vault, "VeHanVault", "createLock", {uint_v(han), uint_v(t + 3 * registry::kWeek)});
+  EXPECT_TRUE(reverts_with(user, g->vault, "VeHanVault", "withdraw", {}, "LockNotExpired()"));
+  EXPECT_TRUE(reverts_with(user, g->vault, "VeHanVault", "createLock", {uint_v(han), uint_v(t + 4 * registry::kWeek)},
+                           "LockExists()"));
+  EXPECT_TRUE(reverts_with(user, g->vault, "VeHanVault", "extendLock", {uint_v(t + registry::kWeek)},
+                           "UnlockNotLater()"));
+  EXPECT_TRUE(reverts_with(user, g->credits, "MotionCreditManager", "purchase", {uint_v(han + 1)},
+                           "NotWholeCredits(uint256,uint256)"));
+
+  const Address elig = deploy(rpc, g->deployer, "EligibilityRegistry", {addr_v(g->publisher.address())},
+                              chain::constructor_inputs("EligibilityRegistry").value());
+  const std::vector<abi::AbiValue> record = {uint_v(3), abi::AbiValue::bytes(Bytes(32, 0xab)), uint_v(1000), uint_v(5)};
+  EXPECT_TRUE(reverts_with(user, elig, "EligibilityRegistry", "recordEpoch", record, "NotPublisher()"));
+  transact(rpc, g->publisher, elig, "EligibilityRegistry", "recordEpoch", record);
+  EXPECT_TRUE(reverts_with(g->publisher, elig, "EligibilityRegistry", "recordEpoch", record, "AlreadyRecorded(uint64)"));
+}
+
 TEST_F(ChainE2E, RewardVaultClaimsRevert) {
   auto& rpc = *g->rpc;
   const Address vault = deploy(rpc, g->deployer, "RewardVault");
