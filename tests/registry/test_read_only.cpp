@@ -46,7 +46,7 @@ struct ReadOnlyPlace : ::testing::Test {
     auto reg = Registry::open(db, cfg, {5000, false}).value();
     const auto oracle = key_from_seed("oracle");
     for (std::uint64_t i = 0; i < 5; ++i)
-      ASSERT_TRUE(reg->accept_episode(make_request(i, oracle, cfg.domain, oracle.address(), kTge + 5)).ok());
+      ASSERT_TRUE(reserve_and_accept(*reg, make_request(i, oracle, cfg.domain, oracle.address(), kTge + 5)).ok());
     reg.reset();  // the last connection closes: -wal and -shm are removed
     ASSERT_FALSE(fs::exists(db + "-wal"));
     ::chmod(dir.path.c_str(), 0755);
