@@ -35,11 +35,10 @@ std::uint64_t unix_now() {
       std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
 
-// The registry as it was created: its recorded domain (the ledgers are not touched here).
+// The registry as it was created: its recorded domain and pinned ledger config (a reopen with other values
+// is refused, and publishing must not need the gateway's config file).
 std::unique_ptr<Registry> open_registry(const std::string& path) {
-  const auto domain = take(Registry::open_read_only(path), 2)->config().domain;
-  han::registry::RegistryConfig config;
-  config.domain = domain;
+  const han::registry::RegistryConfig config = take(Registry::open_read_only(path), 2)->config();
   return take(Registry::open(path, config), 2);
 }
 
