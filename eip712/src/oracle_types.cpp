@@ -24,15 +24,6 @@ std::uint64_t round_clamped(double x, double max) {
 
 json uint_json(std::uint64_t v) { return detail::uint_json(BigInt(v)); }
 
-json physics_json(const PhysicsMetrics& p) {
-  return {{"survived", p.survived},
-          {"trackedMs", p.tracked_ms},
-          {"mpjpeMicrometers", p.mpjpe_micrometers},
-          {"footSkateMicrometersPerSecond", p.foot_skate_micrometers_per_second},
-          {"residualBps", p.residual_bps},
-          {"assistBps", p.assist_bps}};
-}
-
 json document(const char* primary, json message, const Domain& d) {
   return {{"types", detail::oracle_types_json(primary)},
           {"primaryType", primary},
@@ -66,6 +57,15 @@ Bytes32 struct_hash_of(const PhysicsMetrics& p) {
 }
 
 }  // namespace
+
+json physics_json(const PhysicsMetrics& p) {
+  return {{"survived", p.survived},
+          {"trackedMs", p.tracked_ms},
+          {"mpjpeMicrometers", p.mpjpe_micrometers},
+          {"footSkateMicrometersPerSecond", p.foot_skate_micrometers_per_second},
+          {"residualBps", p.residual_bps},
+          {"assistBps", p.assist_bps}};
+}
 
 double round_half_away(double x) { return std::round(x); }  // std::round rounds halves away from zero
 

@@ -37,14 +37,6 @@ json checkpoint_json(const registry::StoredCheckpoint& c, const eip712::Domain& 
           {"rootHash", c.checkpoint.root_hash.hex()}};
 }
 
-json physics_json(const eip712::PhysicsMetrics& p) {
-  return {{"survived", p.survived},
-          {"trackedMs", p.tracked_ms},
-          {"mpjpeMicrometers", p.mpjpe_micrometers},
-          {"footSkateMicrometersPerSecond", p.foot_skate_micrometers_per_second},
-          {"residualBps", p.residual_bps},
-          {"assistBps", p.assist_bps}};
-}
 
 json attestation_json(const registry::StoredAttestation& s, const eip712::Domain& domain, const json& inclusion_proof) {
   return {{"typedData", eip712::to_typed_data(s.attestation, domain)},

@@ -88,6 +88,8 @@ double round_half_away(double x);
 // ≤ 2^53−1, else decimal strings); from_typed_data accepts one, checks primaryType (`invalid_typed_data`),
 // types (`invalid_type`: exactly the SPEC §3 definitions; EIP712Domain may be left out), every value
 // strictly (the codes of typed_data.h) and the domain (`domain_mismatch`), and fails naming the field.
+/// The `physics` struct of a MotionAttestation message as JSON (the typed-data field names).
+nlohmann::json physics_json(const PhysicsMetrics& p);
 nlohmann::json to_typed_data(const MotionAttestation& a, const Domain& d);
 nlohmann::json to_typed_data(const EpisodeSubmission& s, const Domain& d);
 nlohmann::json to_typed_data(const DeviceBinding& b, const Domain& d);

@@ -14,8 +14,6 @@ nlohmann::json consistency_proof_json(std::uint64_t from, std::uint64_t to, cons
                                       const std::vector<Bytes32>& proof);
 /// {typedData, signatures, digest, treeSize, rootHash}
 nlohmann::json checkpoint_json(const registry::StoredCheckpoint& c, const eip712::Domain& domain);
-/// {survived, trackedMs, mpjpeMicrometers, footSkateMicrometersPerSecond, residualBps, assistBps}: the signed numbers.
-nlohmann::json physics_json(const eip712::PhysicsMetrics& p);
 /// {typedData, signatures, digest, logIndex, inclusionProof, band, metrics}
 nlohmann::json attestation_json(const registry::StoredAttestation& s, const eip712::Domain& domain,
                                 const nlohmann::json& inclusion_proof);
