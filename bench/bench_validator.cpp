@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 #include "han/validator/gate.h"
@@ -21,7 +22,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Wall seconds for `steps` plain mj_step calls from the motion's first frame.
 double bare_loop(const mjModel* m, const hv::Motion& motion, const hv::Robot& robot, long steps) {
-  hv::DataPtr d = hv::make_data(m);
+  const std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
   const auto& f = motion.frames.front();
   for (int k = 0; k < 3; ++k) d->qpos[k] = f.root_pos[static_cast<std::size_t>(k)];
   for (int k = 0; k < 4; ++k) d->qpos[3 + k] = f.root_quat_wxyz[static_cast<std::size_t>(k)];

@@ -19,7 +19,8 @@ target_link_libraries(han_gateway PUBLIC han::eip712 han::validator han::registr
 file(GLOB HAN_HANCTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hanctl/*.cpp)
 add_executable(hanctl ${HAN_HANCTL_SOURCES})
 target_include_directories(hanctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/hanctl)
-target_link_libraries(hanctl PRIVATE han::gateway han::eip712 han::validator han::registry han::chain CLI11::CLI11
+target_link_libraries(hanctl PRIVATE han::gateway han::eip712 han::validator han::validator_zoo han::validator_eval
+                                     han::registry han::chain CLI11::CLI11
                                      spdlog::spdlog)
 
 # --- HTTP server (han::gateway_http; g-http's block) ---

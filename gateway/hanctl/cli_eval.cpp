@@ -77,23 +77,9 @@ hv::EvalLoadOptions load_options(const EvalOptions& o) {
 // --stage1-only: stage 1's check values and residuals of every case, no simulation (for calibrating the
 // thresholds on large sets quickly); only the distributions are printed.
 void print_stage1_distributions(const hv::Gate& gate, const std::vector<hv::EvalCase>& cases) {
-  std::vector<hv::EvalRow> rows;
-  for (const hv::EvalCase& c : cases) {
-    hv::EvalRow r;
-    r.name = c.name;
-    r.kind = c.kind;
-    r.feasible = c.feasible;
-    auto s1 = c.input_error ? han::Result<hv::Stage1Result>(*c.input_error)
-                            : hv::run_stage1(gate.robot(), c.motion, gate.config().stage1);
-    if (s1) {
-      r.ran = true;
-      r.checks = s1->checks;
-      r.residual_g_mean = s1->residual_g_mean;
-      r.residual_g_window_peak = s1->residual_g_window_peak;
-    }
-    rows.push_back(std::move(r));
-    draw_progress(rows.size(), cases.size(), 0);
-  }
+  const auto rows = hv::run_eval_stage1(gate, cases, [](std::size_t done, std::size_t total) {
+    draw_progress(done, total, 0);
+  });
   std::cout << hv::format_check_distributions(rows);
 }
 

@@ -6,7 +6,7 @@ target_compile_definitions(hanctl_crypto_tests PRIVATE HANCTL="$<TARGET_FILE:han
 add_dependencies(hanctl_crypto_tests hanctl)
 
 # hanctl zoo (the labelled motion zoo), run as a child process.
-han_add_gtest(hanctl_zoo_tests SOURCES test_cli_zoo.cpp LIBS han::validator LABELS fast)
+han_add_gtest(hanctl_zoo_tests SOURCES test_cli_zoo.cpp LIBS han::validator_zoo LABELS fast)
 target_compile_definitions(hanctl_zoo_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(hanctl_zoo_tests hanctl)
 

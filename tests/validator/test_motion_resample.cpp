@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "han/validator/motion_io.h"
-#include "han/validator/resample.h"
+#include "resample.h"
 #include "test_motion_util.h"
 
 namespace han::validator {

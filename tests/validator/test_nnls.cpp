@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "han/validator/nnls.h"
+#include "nnls.h"
 
 namespace han::validator {
 namespace {

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mujoco_env.h"
 #include "han/validator/robot.h"
 
 namespace hv = han::validator;

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mujoco_env.h"
 #include "han/validator/robot.h"
 
 namespace hv = han::validator;

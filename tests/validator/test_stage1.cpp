@@ -4,10 +4,11 @@
 
 #include <cmath>
 
-#include "han/validator/contact_dynamics.h"
+#include "contact_dynamics.h"
+#include "mujoco_env.h"
 #include "han/validator/gate.h"
 #include "han/validator/motion_io.h"
-#include "han/validator/stage1.h"
+#include "stage1_result.h"
 #include "han/validator/zoo.h"
 #include "test_motion_util.h"
 

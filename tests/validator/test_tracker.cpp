@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include "han/validator/gate.h"
-#include "han/validator/tracking_reference.h"
+#include "stage2_run.h"
+#include "tracking_reference.h"
 #include "test_gate_util.h"
 
 namespace han::validator {

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "mujoco_env.h"
 #include "han/validator/motion_io.h"
 #include "han/validator/zoo.h"
 

@@ -1,7 +1,7 @@
 // Support points on bodies other than the feet: the lowest point of each collision geom near the floor.
 #include <cmath>
 
-#include "han/validator/contacts.h"
+#include "contacts.h"
 
 namespace han::validator {
 namespace {

@@ -1,5 +1,5 @@
 // Contact-consistent inverse dynamics for one state (see contact_dynamics.h).
-#include "han/validator/contact_dynamics.h"
+#include "contact_dynamics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Foot contact points from the robot profile's sites.
-#include "han/validator/contacts.h"
+#include "contacts.h"
 
 namespace han::validator {
 

@@ -1,11 +1,13 @@
 // The gate: stage 1, the tracking reference, stage 2 under the gate's controller, bands, identity.
 #include "han/validator/gate.h"
+#include "mujoco_env.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "han/validator/tracking_reference.h"
+#include "stage2_run.h"
+#include "tracking_reference.h"
 #include "han/validator/motion_io.h"
 
 namespace han::validator {

@@ -1,10 +1,11 @@
-#include "han/validator/tracking_reference.h"
+#include "tracking_reference.h"
+#include "mujoco_env.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "han/validator/contact_dynamics.h"
-#include "han/validator/resample.h"
+#include "contact_dynamics.h"
+#include "resample.h"
 #include "tracker_centroidal.h"
 #include "tracker_smooth.h"
 

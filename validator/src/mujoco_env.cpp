@@ -1,4 +1,4 @@
-#include "han/validator/mujoco_env.h"
+#include "mujoco_env.h"
 
 #include <array>
 #include <mutex>

@@ -1,5 +1,5 @@
 // Lawson–Hanson active-set NNLS (Solving Least Squares Problems, 1974, Algorithm NNLS, ch. 23).
-#include "han/validator/nnls.h"
+#include "nnls.h"
 
 #include <algorithm>
 #include <cmath>

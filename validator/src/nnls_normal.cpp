@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "han/validator/nnls.h"
+#include "nnls.h"
 
 namespace han::validator {
 

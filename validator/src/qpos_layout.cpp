@@ -1,5 +1,5 @@
 // Where a motion's numbers go in a model's qpos / qvel.
-#include "han/validator/resample.h"
+#include "resample.h"
 
 namespace han::validator {
 

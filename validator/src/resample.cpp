@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "han/validator/resample.h"
+#include "resample.h"
 
 namespace han::validator {
 

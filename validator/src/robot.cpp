@@ -1,5 +1,6 @@
 // Loading a robot: profile.json + its MJCF, every profile name resolved and checked against the model.
 #include "han/validator/robot.h"
+#include "mujoco_env.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,9 +1,11 @@
 // Stage 1 of the gate: kinematic checks, contacts, contact-consistent inverse dynamics, foot skate.
-#include "han/validator/stage1.h"
+#include "stage1_result.h"
+#include "mujoco_env.h"
 
 #include <algorithm>
 #include <cmath>
 
+#include "contact_dynamics.h"
 #include "stage1_internal.h"
 
 namespace han::validator {

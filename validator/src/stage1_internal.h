@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "han/validator/stage1.h"
+#include "stage1_result.h"
+#include "resample.h"
 #include "smoothing_fit.h"
 
 namespace han::validator::stage1 {

@@ -1,5 +1,6 @@
 // Stage 2: simulate, check the fall criterion every step, measure at the motion's frame rate.
-#include "han/validator/stage2.h"
+#include "stage2_run.h"
+#include "mujoco_env.h"
 
 #include <algorithm>
 #include <cmath>

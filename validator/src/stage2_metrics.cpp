@@ -1,4 +1,5 @@
 #include "stage2_metrics.h"
+#include "mujoco_env.h"
 
 #include <algorithm>
 #include <cmath>

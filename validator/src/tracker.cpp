@@ -2,6 +2,7 @@
 // torque kept within the limits, and a bounded world wrench on the whole-body CoM toward the reference
 // (tracker.h).
 #include "han/validator/tracker.h"
+#include "mujoco_env.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,6 @@
 // SPEC §5.5 validatorId: length-prefixed parts hashed with keccak256.
 #include "han/validator/validator_id.h"
+#include "mujoco_env.h"
 
 #include <mujoco/mujoco.h>
 

@@ -4,6 +4,8 @@
 // motion whatever the thread or the run, and never throws.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>

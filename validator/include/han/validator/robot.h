@@ -3,13 +3,19 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "han/eip712/bytes.h"
-#include "han/validator/mujoco_env.h"
+#include "han/eip712/result.h"
 
 namespace han::validator {
+
+/// The loaded MJCF: read-only after loading, shared by all workers (validator/src/mujoco_env.h loads it).
+using ModelPtr = std::shared_ptr<const mjModel>;
 
 /// A foot: the body it belongs to and its contact points in the order [heel…, toe…] as MJCF site names.
 struct FootProfile {

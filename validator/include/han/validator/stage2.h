@@ -1,15 +1,16 @@
-// Stage 2 of the gate (SPEC §5.1): forward simulation of the robot tracking the reference under a
-// TrackingController, the fall criterion, and the execution metrics.
+// Stage 2 of the gate (SPEC §5.1), its criterion and results: forward simulation of the robot tracking the
+// reference under a TrackingController, the fall criterion, and the execution metrics. The simulation
+// itself is internal (validator/src/stage2_run.h).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "han/eip712/result.h"
-#include "han/validator/controller.h"
-#include "han/validator/robot.h"
 
 namespace han::validator {
 
@@ -55,15 +56,5 @@ struct Stage2Result {
   std::vector<Stage2Frame> frames;
   std::vector<std::vector<double>> frame_torques;  ///< per frame, per profile joint: received torque (N·m)
 };
-
-/// Simulates from the reference's first state (positions and velocities) at the model timestep
-/// (= ref.dt), stopping at the fall criterion or at the reference's end. `fps` is the evaluation rate
-/// of the metrics (the motion's frame rate). The run works on its own copy of `m` (the controller's
-/// joint damping is set on it each step); actuator commands are applied as given, so `m` should have
-/// ctrllimited/forcelimited off for the limit to bind the received torque (the gate's model has).
-/// Numerical instability (d->warning) is a failure, not an error; a MuJoCo error becomes
-/// Error{"simulation_failed"}.
-Result<Stage2Result> run_stage2(const Robot& robot, const mjModel* m, const TrackingReference& ref,
-                                TrackingController& controller, const FallCriterion& fall, double fps);
 
 }  // namespace han::validator

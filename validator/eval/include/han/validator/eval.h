@@ -86,6 +86,12 @@ struct EvalRunOptions {
 /// Runs every case through `gate`. Rows come back in the cases' order, whatever `jobs` is.
 std::vector<EvalRow> run_eval(const Gate& gate, const std::vector<EvalCase>& cases, const EvalRunOptions& options);
 
+/// Stage 1 alone on every case, no simulation (`hanctl eval --stage1-only`: calibrating the thresholds on
+/// large sets quickly): rows with `ran`, `checks`, residual_g_mean and residual_g_window_peak set.
+/// `progress` as in run_eval (called from this thread).
+std::vector<EvalRow> run_eval_stage1(const Gate& gate, const std::vector<EvalCase>& cases,
+                                     const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+
 /// Counts over a set of rows (all real ones, all fakes, one fake kind, one clip).
 struct EvalTally {
   int cases = 0;

@@ -11,7 +11,7 @@
 #include <Eigen/Dense>
 
 #include "han/eip712/result.h"
-#include "han/validator/mujoco_env.h"
+#include "mujoco_env.h"
 #include "zoo_body.h"
 
 namespace han::validator::zoo {

@@ -26,18 +26,12 @@
 
 #include <Eigen/Dense>
 
-#include "han/validator/contacts.h"
-#include "han/validator/nnls.h"
-#include "han/validator/resample.h"
+#include "contacts.h"
+#include "han/validator/stage1.h"
+#include "nnls.h"
+#include "resample.h"
 
 namespace han::validator {
-
-struct ContactDynamicsConfig {
-  double friction = 0.6;          ///< μ of the pyramid (the G1 feet's MJCF friction)
-  int pyramid_edges = 4;          ///< E ≥ 3
-  double torque_length_m = 1.0;   ///< torque rows weighted by 1/this in the fit
-  double regularization = 1e-8;   ///< λ, relative to the fit's scale (squared rows of A)
-};
 
 struct ContactDynamicsResult {
   std::array<double, 6> residual{};  ///< base wrench not produced by the contacts (force N, torque N·m)

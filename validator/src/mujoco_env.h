@@ -1,4 +1,5 @@
-// MuJoCo wrapped once: error/warning handlers that do not exit the process, owned model and data.
+// MuJoCo wrapped once (internal to the validator): error/warning handlers that do not exit the process,
+// owned model and data.
 #pragma once
 
 #include <memory>
@@ -8,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include "han/eip712/result.h"
+#include "han/validator/robot.h"  // ModelPtr
 
 namespace han::validator {
 
@@ -17,8 +19,6 @@ struct ModelDeleter {
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
-/// Read-only after loading; shared by all workers.
-using ModelPtr = std::shared_ptr<const mjModel>;
 /// One per worker thread.
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 

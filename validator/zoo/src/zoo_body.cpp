@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "han/validator/mujoco_env.h"
+#include "mujoco_env.h"
 
 namespace han::validator::zoo {
 namespace {

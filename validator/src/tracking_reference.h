@@ -6,7 +6,7 @@
 #include "han/validator/controller.h"
 #include "han/validator/motion.h"
 #include "han/validator/robot.h"
-#include "han/validator/stage1.h"
+#include "stage1_result.h"
 
 namespace han::validator {
 
