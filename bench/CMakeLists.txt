@@ -11,3 +11,6 @@ endforeach()
 # bench_gateway drives the real HTTP server (g-http): the gateway libraries and the test HTTP client.
 target_link_libraries(bench_gateway PRIVATE han::gateway han::gateway_http Boost::headers)
 target_include_directories(bench_gateway PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+
+# bench_validator runs the zoo's motions and `hanctl eval`'s runner.
+target_link_libraries(bench_validator PRIVATE han::validator_zoo han::validator_eval)
