@@ -3,6 +3,7 @@
 # corpus (tests/fuzz/corpus/TARGET/). New inputs go to build-fuzz/corpus/TARGET/ (copy the interesting
 # ones into the kept corpus); crashes to build-fuzz/findings/TARGET/. Extra args go to libFuzzer.
 #   scripts/fuzz.sh motion_json 300          targets: motion_csv motion_json typed_data keystore abi rlp merkle_proof
+#                                            http episode
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:?usage: scripts/fuzz.sh TARGET SECONDS [libFuzzer args]}

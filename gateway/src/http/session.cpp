@@ -9,6 +9,7 @@
 #include <boost/beast/http.hpp>
 
 #include "json_log.h"
+#include "read_request.h"
 
 namespace han::gateway::http {
 
@@ -31,8 +32,7 @@ class Session : public std::enable_shared_from_this<Session> {
  private:
   void read() {
     parser_.emplace();
-    parser_->body_limit(ctx_.config.max_body_bytes);
-    parser_->header_limit(static_cast<std::uint32_t>(ctx_.config.max_header_bytes));
+    apply_limits(*parser_, ctx_.config);
     stream_.expires_after(std::chrono::milliseconds(ctx_.config.read_timeout_ms));
     bhttp::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&Session::on_read, shared_from_this()));
   }
@@ -43,13 +43,7 @@ class Session : public std::enable_shared_from_this<Session> {
       return close();
     }
     started_ = std::chrono::steady_clock::now();
-    if (ec == bhttp::error::body_limit) {
-      return refuse(error_answer(413, "body_too_large", "the body exceeds " + std::to_string(ctx_.config.max_body_bytes) + " bytes", "body"));
-    }
-    if (ec == bhttp::error::header_limit) {
-      return refuse(error_answer(431, "headers_too_large", "the headers exceed " + std::to_string(ctx_.config.max_header_bytes) + " bytes", "headers"));
-    }
-    if (ec) return refuse(error_answer(400, "bad_request", "malformed HTTP request: " + ec.message(), "request"));
+    if (ec) return refuse(read_refusal(ec, ctx_.config));
     handle(parser_->release());
   }
 
@@ -61,14 +55,9 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void handle(bhttp::request<bhttp::string_body> msg) {
-    Request req;
-    req.method = std::string(msg.method_string());
-    split_target(std::string_view(msg.target().data(), msg.target().size()), req);
-    req.authorization = std::string(msg[bhttp::field::authorization]);
-    req.body = std::move(msg.body());
-    req.remote = remote_;
     keep_alive_ = msg.keep_alive() && !ctx_.draining;
     version_ = msg.version();
+    Request req = to_request(std::move(msg), remote_);
     stream_.expires_never();  // the answer may take a validator run; the deadline is for reading only
     ++ctx_.pending;
     auto self = shared_from_this();
@@ -123,7 +112,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_;
-  std::optional<bhttp::request_parser<bhttp::string_body>> parser_;
+  std::optional<RequestParser> parser_;
   bhttp::response<bhttp::string_body> res_;
   SessionContext& ctx_;
   std::string remote_;
