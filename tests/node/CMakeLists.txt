@@ -21,3 +21,13 @@ foreach(t http_e2e http_bad_input_e2e http_idempotency_e2e http_overload_e2e)
   set_tests_properties(node_${t} PROPERTIES LABELS "node;slow" TIMEOUT 600)
 endforeach()
 # --- end HTTP end-to-end ---
+
+# --- secret hygiene (issue 9): the e2e flow with known secrets, then every log, answer and file searched ---
+if(HAN_NODE)
+  add_test(NAME node_secret_hygiene_e2e
+           COMMAND ${HAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/secret_hygiene_e2e.mjs $<TARGET_FILE:hanctl>)
+else()
+  add_test(NAME node_secret_hygiene_e2e
+           COMMAND sh -c "echo 'node_secret_hygiene_e2e: FAILED: node is not installed (run scripts/setup.sh)' >&2; exit 1")
+endif()
+set_tests_properties(node_secret_hygiene_e2e PROPERTIES LABELS "node;slow" TIMEOUT 600)

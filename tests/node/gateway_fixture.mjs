@@ -26,8 +26,10 @@ export function csvFrames(csv, frames) {
   return csv.split("\n").filter((l) => l.trim()).slice(0, frames).join("\n") + "\n";
 }
 
-export async function startGateway(hanctl, { env = {}, roles = ["ingest", "admin"] } = {}) {
-  const dataDir = fs.mkdtempSync(path.join(os.tmpdir(), "han_e2e_"));
+/// `prepare(dataDir)` runs first (e.g. to put an oracle keystore in place); `dataDir` reuses a folder.
+export async function startGateway(hanctl, { env = {}, roles = ["ingest", "admin"], prepare, dataDir: reuse } = {}) {
+  const dataDir = reuse ?? fs.mkdtempSync(path.join(os.tmpdir(), "han_e2e_"));
+  if (prepare) await prepare(dataDir);
   const fullEnv = { ...process.env, ...env };
   const keys = {}, keyList = [];  // keys: the first key of each role; keyList: every key, in order
   for (const role of roles) {
@@ -37,7 +39,8 @@ export async function startGateway(hanctl, { env = {}, roles = ["ingest", "admin
     keyList.push({ role, key });
   }
   const proc = spawn(hanctl, ["serve", "--data-dir", dataDir, "--listen", "127.0.0.1:0"], { env: fullEnv, stdio: ["ignore", "pipe", "pipe"] });
-  let stderr = "";
+  let stderr = "", stdout = "";
+  proc.stdout.on("data", (d) => { stdout += d; if (stdout.length > 1 << 20) stdout = stdout.slice(-65536); });
   proc.stderr.on("data", (d) => { stderr += d; if (stderr.length > 1 << 20) stderr = stderr.slice(-65536); });
   const exited = new Promise((resolve) => proc.on("exit", (code, signal) => resolve({ code, signal })));
   const { base, oracle } = await new Promise((resolve, reject) => {
@@ -55,6 +58,7 @@ export async function startGateway(hanctl, { env = {}, roles = ["ingest", "admin
   return {
     base, oracle, keys, keyList, dataDir, db, pid: proc.pid,
     stderr: () => stderr,
+    stdout: () => stdout,
     /// SIGTERM, then the exit status; the data dir is removed unless `keep`.
     async stop({ keep = false } = {}) {
       proc.kill("SIGTERM");
