@@ -3,7 +3,7 @@ file(GLOB HAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_
 foreach(src ${HAN_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE han::eip712 han::validator han::registry benchmark::benchmark
+  target_link_libraries(${name} PRIVATE han::eip712 han::validator han::registry han::gateway benchmark::benchmark
                                         PkgConfig::SECP256K1)
   target_compile_definitions(${name} PRIVATE HAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
