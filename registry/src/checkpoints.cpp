@@ -37,6 +37,10 @@ struct Prepared {
 }  // namespace
 
 Result<StoredCheckpoint> Registry::make_checkpoint(std::uint64_t timestamp, const Signer& sign) {
+  return make_checkpoint(timestamp, CheckpointSigner([&sign](const StoredCheckpoint& c) { return sign(c.digest); }));
+}
+
+Result<StoredCheckpoint> Registry::make_checkpoint(std::uint64_t timestamp, const CheckpointSigner& sign) {
   auto prepared = impl_->write([&](sql::Db& db) -> Result<Prepared> {
     const std::uint64_t size = log_store::size(db);
     static const std::string kAtSize = std::string(kSelect) + "WHERE tree_size = ?1";
@@ -57,7 +61,7 @@ Result<StoredCheckpoint> Registry::make_checkpoint(std::uint64_t timestamp, cons
   StoredCheckpoint c = std::move(prepared->checkpoint);
   // Step 2: sign outside any transaction, only what the record allowed.
   if (c.signatures.empty()) {
-    auto sigs = sign(c.digest);
+    auto sigs = sign(c);
     if (!sigs) return sigs.error();
     c.signatures = std::move(*sigs);
   }

@@ -105,12 +105,38 @@ Result<ProofDocument> parse_proof_document(std::string_view text) {
   return bad("type", "expected \"inclusion\" or \"consistency\"");
 }
 
-Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Address& signer) {
+namespace {
+
+struct SignedCheckpoint {
+  eip712::LogCheckpoint checkpoint;
+  Bytes32 digest;
+  std::vector<Signature> signatures;
+};
+
+// {"typedData", "signatures": [...]} as the gateway serves it, or one "signature" (single-key gateways).
+Result<std::vector<Signature>> signatures_of(const json& doc) {
+  std::vector<Signature> out;
+  if (doc.contains("signatures") && doc["signatures"].is_array()) {
+    for (std::size_t i = 0; i < doc["signatures"].size(); ++i) {
+      const json& s = doc["signatures"][i];
+      auto sig = Signature::from_hex(s.is_string() ? s.get<std::string>() : std::string());
+      if (!sig) return make_error("invalid_checkpoint", "malformed signature", "signatures[" + std::to_string(i) + "]");
+      out.push_back(*sig);
+    }
+  } else if (doc.contains("signature") && doc["signature"].is_string()) {
+    auto sig = Signature::from_hex(doc["signature"].get<std::string>());
+    if (!sig) return make_error("invalid_checkpoint", "malformed signature", "signature");
+    out.push_back(*sig);
+  }
+  if (out.empty()) return make_error("invalid_checkpoint", "expected {\"typedData\", \"signatures\": [...]}", "signatures");
+  return out;
+}
+
+Result<SignedCheckpoint> parse_signed_checkpoint(std::string_view text) {
   auto doc = eip712::parse_json_strict(text);
   if (!doc) return doc.error();
-  if (!doc->is_object() || !doc->contains("typedData") || !doc->contains("signature") ||
-      !(*doc)["signature"].is_string())
-    return make_error("invalid_checkpoint", "expected {\"typedData\", \"signature\"}", "");
+  if (!doc->is_object() || !doc->contains("typedData"))
+    return make_error("invalid_checkpoint", "expected {\"typedData\", \"signatures\"}", "");
   const json& typed = (*doc)["typedData"];
   if (!typed.is_object()) return make_error("invalid_checkpoint", "typedData must be an object", "typedData");
   auto domain = domain_of(typed);
@@ -121,14 +147,29 @@ Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Addr
     e.field = "typedData." + e.field;
     return e;
   }
-  auto sig = Signature::from_hex((*doc)["signature"].get<std::string>());
-  if (!sig) return make_error("invalid_checkpoint", "malformed signature", "signature");
-  auto recovered = recover_signer(eip712::digest(*checkpoint, *domain), *sig);
-  if (!recovered) return make_error("invalid_checkpoint", recovered.error().detail, "signature");
-  if (*recovered != signer)
-    return make_error("signer_mismatch", "checkpoint signed by " + recovered->checksummed() + ", not the trusted signer",
-                      "signature");
-  return TrustedRoot{checkpoint->tree_size, checkpoint->root_hash};
+  auto sigs = signatures_of(*doc);
+  if (!sigs) return sigs.error();
+  return SignedCheckpoint{*checkpoint, eip712::digest(*checkpoint, *domain), std::move(*sigs)};
+}
+
+}  // namespace
+
+Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Address& signer) {
+  auto cp = parse_signed_checkpoint(text);
+  if (!cp) return cp.error();
+  for (const auto& sig : cp->signatures) {
+    auto recovered = recover_signer(cp->digest, sig);
+    if (!recovered) return make_error("invalid_checkpoint", recovered.error().detail, "signature");
+    if (*recovered == signer) return TrustedRoot{cp->checkpoint.tree_size, cp->checkpoint.root_hash};
+  }
+  return make_error("signer_mismatch", "checkpoint not signed by the trusted signer", "signature");
+}
+
+Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const OracleSet& oracles) {
+  auto cp = parse_signed_checkpoint(text);
+  if (!cp) return cp.error();
+  if (auto q = require_quorum(cp->digest, cp->signatures, oracles); !q) return q.error();
+  return TrustedRoot{cp->checkpoint.tree_size, cp->checkpoint.root_hash};
 }
 
 }  // namespace han::registry

@@ -5,7 +5,8 @@
 //
 // Proof JSON: {"type":"inclusion","leaf_index":I,"tree_size":N,"leaf_hash":"0x…","proof":["0x…",…],
 //              "root":"0x…"?} or {"type":"consistency","size1":M,"size2":N,"proof":[…],"root1"?,"root2"?}.
-// Checkpoint JSON: {"typedData": <LogCheckpoint eth_signTypedData_v4 document>, "signature": "0x…"}.
+// Checkpoint JSON: {"typedData": <LogCheckpoint eth_signTypedData_v4 document>, "signatures": ["0x…", …]}
+// (as the gateway serves it; a single "signature" is read too).
 // Error codes: the json_strict.h codes, invalid_proof_document, invalid_checkpoint, signer_mismatch.
 #pragma once
 
@@ -16,6 +17,7 @@
 
 #include "han/eip712/bytes.h"
 #include "han/eip712/secp256k1.h"
+#include "han/registry/quorum.h"
 
 namespace han::registry {
 
@@ -42,8 +44,11 @@ struct TrustedRoot {
   Bytes32 root;
 };
 
-/// Reads a signed LogCheckpoint document and returns its (tree size, root) only when its signature
-/// recovers to `signer`.
+/// Reads a signed LogCheckpoint document and returns its (tree size, root) only when one of its
+/// signatures recovers to `signer` (`signer_mismatch` otherwise).
 Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Address& signer);
+/// The same for a quorum: every signature valid and from `oracles`, at least m distinct (require_quorum's
+/// errors: quorum_not_met, signer_not_oracle, duplicate_signer, bad_signature).
+Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const OracleSet& oracles);
 
 }  // namespace han::registry

@@ -19,6 +19,9 @@ namespace han::registry {
 
 /// Signs a digest with the oracle key(s); called only after the digest was reserved, outside any transaction.
 using Signer = std::function<Result<std::vector<Signature>>(const Bytes32& digest)>;
+/// The same for a checkpoint, shown the whole reserved checkpoint (tree size, root, timestamp, digest):
+/// a quorum leader sends it to its co-signers.
+using CheckpointSigner = std::function<Result<std::vector<Signature>>(const StoredCheckpoint& reserved)>;
 
 struct InclusionProof {
   std::uint64_t index = 0;
@@ -83,6 +86,7 @@ class Registry {
   /// unchanged and `sign` is not called; a reservation left by an interrupted attempt is reused with its
   /// timestamp (same digest), so one size never gets two different checkpoints.
   Result<StoredCheckpoint> make_checkpoint(std::uint64_t timestamp, const Signer& sign);
+  Result<StoredCheckpoint> make_checkpoint(std::uint64_t timestamp, const CheckpointSigner& sign);
   Result<std::optional<StoredCheckpoint>> latest_checkpoint() const;
   Result<std::optional<StoredCheckpoint>> checkpoint_at(std::uint64_t tree_size) const;
   Result<std::vector<StoredCheckpoint>> checkpoints() const;
