@@ -6,8 +6,9 @@
 #include "abi_values.h"
 #include "han/chain/contracts.h"
 #include "han/chain/proof_registry.h"
-#include "han/registry/integrity.h"
-#include "han/registry/registry.h"
+#include "audit_input.h"
+#include "han/registry/merkle.h"
+#include "han/registry/quorum.h"
 
 namespace han::chain {
 
@@ -57,82 +58,89 @@ Result<OracleSet> oracle_set(const AuditOptions& o) {
 
 void check_signers(const OracleSet& set, const Bytes32& digest, const std::vector<Signature>& sigs,
                    const std::string& where, std::vector<Finding>& out) {
-  std::vector<Address> seen;
-  for (const auto& sig : sigs) {
-    auto signer = recover_signer(digest, sig);
-    if (!signer) {
-      out.push_back({"bad_signature", where, signer.error().detail});
-      continue;
-    }
-    if (std::find(set.members.begin(), set.members.end(), *signer) == set.members.end()) {
-      out.push_back({"signer_not_oracle", where, "signed by " + signer->checksummed() + ", not in the oracle set"});
-    } else if (std::find(seen.begin(), seen.end(), *signer) != seen.end()) {
-      out.push_back({"duplicate_signer", where, signer->checksummed() + " signed twice"});
-    } else {
-      seen.push_back(*signer);
-    }
+  const auto q = registry::check_quorum(digest, sigs, {set.members, set.quorum});
+  for (const auto& c : q.each) {
+    if (c.status != registry::SignerStatus::ok)
+      out.push_back({std::string(registry::signer_status_name(c.status)), where, c.detail});
   }
-  if (seen.size() < set.quorum)
+  if (!q.met())
     out.push_back({"quorum_not_met", where,
-                   std::to_string(seen.size()) + " distinct oracle signers, " + std::to_string(set.quorum) + " required"});
+                   std::to_string(q.signers.size()) + " distinct oracle signers, " + std::to_string(set.quorum) + " required"});
 }
 
-void check_entries(const registry::Registry& reg, const OracleSet& set, const AuditOptions& o, AuditReport& r) {
-  const auto& domain = reg.config().domain;
-  for (std::uint64_t i = 0; i < r.entries; ++i) {
-    auto stored = reg.attestation_at(i);
-    if (stored && *stored) {
-      check_signers(set, eip712::digest((*stored)->attestation, domain), (*stored)->signatures,
-                    "entry " + std::to_string(i) + " (episode " + (*stored)->attestation.episode_hash.hex() + ")",
-                    r.findings);
+void check_entries(const AuditInput& in, const OracleSet& set, AuditReport& r) {
+  for (std::uint64_t i = 0; i < in.entries.size(); ++i) {
+    const AuditedEntry& e = in.entries[i];
+    if (e.attestation) {
+      const Bytes32 digest = eip712::digest(*e.attestation, in.domain);
+      const std::string where = "entry " + std::to_string(i) + " (episode " + e.attestation->episode_hash.hex() + ")";
+      if (digest != e.digest)
+        r.findings.push_back({"entry_altered", where, "its fields hash to " + digest.hex() + ", the leaf holds " + e.digest.hex()});
+      check_signers(set, digest, e.signatures, where, r.findings);
     }
-    if (o.progress) o.progress(i + 1, r.entries);
   }
 }
 
-void check_checkpoints(const registry::Registry& reg, const OracleSet& set,
-                       const std::vector<registry::StoredCheckpoint>& cps, AuditReport& r) {
-  for (const auto& cp : cps) {
+// The log's root at each size the checks need, recomputed from the leaves (never the stored nodes).
+std::map<std::uint64_t, Bytes32> roots_at(const AuditInput& in, std::vector<std::uint64_t> sizes) {
+  std::map<std::uint64_t, Bytes32> out;
+  std::sort(sizes.begin(), sizes.end());
+  registry::merkle::RootAccumulator acc;
+  std::size_t next = 0;
+  for (std::uint64_t n = 0;; ++n) {
+    while (next < sizes.size() && sizes[next] == n) out[sizes[next++]] = acc.root();
+    if (n == in.entries.size() || next == sizes.size()) break;
+    acc.push(registry::merkle::leaf_hash(in.entries[n].digest.view()));
+  }
+  return out;
+}
+
+void check_checkpoints(const AuditInput& in, const OracleSet& set, const std::map<std::uint64_t, Bytes32>& roots,
+                       AuditReport& r) {
+  for (const auto& cp : in.checkpoints) {
     const std::string where = "checkpoint " + std::to_string(cp.checkpoint.tree_size);
-    check_signers(set, eip712::digest(cp.checkpoint, reg.config().domain), cp.signatures, where, r.findings);
-    auto root = reg.log_root(cp.checkpoint.tree_size);
-    if (!root) {
-      r.findings.push_back({"fork", where, "the log has no tree of this size (" + root.error().detail + ")"});
-    } else if (*root != cp.checkpoint.root_hash) {
+    check_signers(set, eip712::digest(cp.checkpoint, in.domain), cp.signatures, where, r.findings);
+    auto root = roots.find(cp.checkpoint.tree_size);
+    if (root == roots.end()) {
+      r.findings.push_back({"fork", where, "the log has only " + std::to_string(in.entries.size()) + " entries"});
+    } else if (root->second != cp.checkpoint.root_hash) {
       r.findings.push_back({"fork", where, "signed root " + cp.checkpoint.root_hash.hex() + " but the log's is " +
-                                               root->hex()});
+                                               root->second.hex()});
     }
   }
 }
 
-void check_state(const registry::Registry& reg, const TrustedCheckpoint& last, AuditReport& r) {
+void check_state(const AuditInput& in, const TrustedCheckpoint& last, const std::map<std::uint64_t, Bytes32>& roots,
+                 AuditReport& r) {
   const std::string where = "state " + std::to_string(last.tree_size);
-  if (r.entries < last.tree_size) {
-    r.findings.push_back({"log_shrunk", where, "the log has " + std::to_string(r.entries) +
+  if (in.entries.size() < last.tree_size) {
+    r.findings.push_back({"log_shrunk", where, "the log has " + std::to_string(in.entries.size()) +
                                                    " entries, fewer than the last verified checkpoint"});
     return;
   }
-  auto root = reg.log_root(last.tree_size);
-  if (root && *root != last.root_hash)
-    r.findings.push_back({"fork", where, "the log's root at this size is " + root->hex() +
+  auto root = roots.find(last.tree_size);
+  if (root != roots.end() && root->second != last.root_hash)
+    r.findings.push_back({"fork", where, "the log's root at this size is " + root->second.hex() +
                                              ", the last verified was " + last.root_hash.hex()});
 }
 
-Status check_anchors(const registry::Registry& reg, const AuditOptions& o,
-                     const std::vector<registry::StoredCheckpoint>& cps, AuditReport& r) {
+Status check_anchors(const AuditInput& in, const AuditOptions& o, AuditReport& r) {
   auto anchors = read_anchors(*o.rpc, *o.proof_registry);
   if (!anchors) return anchors.error();
   r.anchors = anchors->size();
+  std::vector<std::uint64_t> sizes;
+  for (const auto& a : *anchors) sizes.push_back(a.tree_size);
+  const auto roots = roots_at(in, sizes);
   std::map<std::uint64_t, Bytes32> ours;
-  for (const auto& cp : cps) ours[cp.checkpoint.tree_size] = cp.checkpoint.root_hash;
+  for (const auto& cp : in.checkpoints) ours[cp.checkpoint.tree_size] = cp.checkpoint.root_hash;
   std::map<std::uint64_t, Bytes32> onchain;
   for (const auto& a : *anchors) {
     onchain[a.tree_size] = a.root_hash;
     const std::string where = "anchor " + std::to_string(a.tree_size) + " (tx " + a.transaction_hash.hex() + ")";
     auto it = ours.find(a.tree_size);
     if (it == ours.end()) {
-      auto root = reg.log_root(a.tree_size);
-      if (!root || *root != a.root_hash)
+      auto root = roots.find(a.tree_size);
+      if (root == roots.end() || root->second != a.root_hash)
         r.findings.push_back({"anchor_without_checkpoint", where, "on-chain root " + a.root_hash.hex() +
                                                                       " matches no checkpoint or tree of the log"});
     } else if (it->second != a.root_hash) {
@@ -149,26 +157,26 @@ Status check_anchors(const registry::Registry& reg, const AuditOptions& o,
 Result<AuditReport> audit(const AuditOptions& o) {
   auto set = oracle_set(o);
   if (!set) return set.error();
-  auto integrity = registry::check_integrity(o.db_path);
-  if (!integrity) return integrity.error();
-  auto reg = registry::Registry::open_read_only(o.db_path);
-  if (!reg) return reg.error();
+  if (o.db_path.empty() == o.gateway_url.empty())
+    return make_error("invalid_audit_source", "audit one registry database or one gateway", "db");
+  auto in = o.db_path.empty() ? read_audit_gateway(o.gateway_url, o.progress) : read_audit_db(o.db_path, o.progress);
+  if (!in) return in.error();
   AuditReport r;
-  for (const auto& f : integrity->failures) r.findings.push_back({"integrity", "database", f});
-  auto size = (*reg)->log_size();
-  auto cps = (*reg)->checkpoints();
-  if (!size) return size.error();
-  if (!cps) return cps.error();
-  r.entries = *size;
-  r.checkpoints = cps->size();
-  check_entries(**reg, *set, o, r);
-  check_checkpoints(**reg, *set, *cps, r);
-  if (o.last_verified) check_state(**reg, *o.last_verified, r);
+  r.findings = in->findings;
+  r.entries = in->entries.size();
+  r.checkpoints = in->checkpoints.size();
+  std::vector<std::uint64_t> sizes;
+  for (const auto& cp : in->checkpoints) sizes.push_back(cp.checkpoint.tree_size);
+  if (o.last_verified) sizes.push_back(o.last_verified->tree_size);
+  const auto roots = roots_at(*in, sizes);
+  check_entries(*in, *set, r);
+  check_checkpoints(*in, *set, roots, r);
+  if (o.last_verified) check_state(*in, *o.last_verified, roots, r);
   if (o.rpc && o.proof_registry) {
-    if (auto s = check_anchors(**reg, o, *cps, r); !s) return s.error();
+    if (auto s = check_anchors(*in, o, r); !s) return s.error();
   }
-  if (r.ok() && !cps->empty()) r.newest_verified = TrustedCheckpoint{cps->back().checkpoint.tree_size,
-                                                                     cps->back().checkpoint.root_hash};
+  if (r.ok() && !in->checkpoints.empty())
+    r.newest_verified = TrustedCheckpoint{in->checkpoints.back().checkpoint.tree_size, in->checkpoints.back().checkpoint.root_hash};
   return r;
 }
 

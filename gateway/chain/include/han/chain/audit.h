@@ -22,7 +22,8 @@ struct TrustedCheckpoint {
 };
 
 struct AuditOptions {
-  std::string db_path;
+  std::string db_path;           ///< a registry database file, or
+  std::string gateway_url;       ///< a running gateway (http://HOST:PORT): entries and checkpoints over HTTP
   std::vector<Address> oracles;  ///< empty: read from ProofRegistry (needs rpc)
   std::size_t quorum = 0;        ///< 0: read from ProofRegistry
   RpcClient* rpc = nullptr;      ///< with proof_registry: compare with the on-chain anchors
@@ -32,7 +33,7 @@ struct AuditOptions {
 };
 
 /// One discrepancy: `kind` is stable (integrity, signer_not_oracle, duplicate_signer, quorum_not_met,
-/// bad_signature, fork, log_shrunk, anchor_mismatch, anchor_without_checkpoint), `where` names the entry,
+/// bad_signature, entry_altered, fork, log_shrunk, anchor_mismatch, anchor_without_checkpoint), `where` names the entry,
 /// checkpoint or anchor, `detail` says what differs.
 struct Finding {
   std::string kind;
