@@ -131,6 +131,23 @@ components:
         unlockTime: {type: integer}
         power: {$ref: "#/components/schemas/Wei"}
         at: {type: integer}
+    Cosignature:
+      type: object
+      required: [signature, signer, digest]
+      properties:
+        signature: {$ref: "#/components/schemas/Signature"}
+        signer: {$ref: "#/components/schemas/Address"}
+        digest: {$ref: "#/components/schemas/Bytes32"}
+    CosignRefusal:
+      allOf:
+        - {$ref: "#/components/schemas/Error"}
+        - type: object
+          properties:
+            validatorId: {$ref: "#/components/schemas/Bytes32"}
+            holds: {type: integer, description: "entries_missing: the leaves this co-signer holds"}
+            differences:
+              type: array
+              items: {type: object, properties: {field: {type: string}, leader: {}, cosigner: {}}}
   responses:
     Error:
       description: "an error {error, detail, field}"
@@ -144,7 +161,7 @@ paths:
     post:
       summary: Submit a scored episode; the gateway re-runs the gate, signs, logs and records eligibility
       security: [{apiKey: []}]
-      description: "role ingest. Runs on the bounded validator pool."
+      description: "role ingest. Runs on the bounded validator pool. In quorum mode ([quorum] m > 1) the answer carries m or more `signatures` of distinct oracles; fewer than m co-signers agreeing is 503 quorum_not_met (the detail names each co-signer's refusal) and nothing is recorded."
       requestBody: {required: true, content: {application/json: {schema: {$ref: "#/components/schemas/EpisodeRequest"}}}}
       responses:
         "201": {description: accepted, content: {application/json: {schema: {$ref: "#/components/schemas/Attestation"}}}}
@@ -322,6 +339,64 @@ paths:
       responses:
         "200": {description: records}
         "400": {$ref: "#/components/responses/Error"}
+  /v1/cosign/attestation:
+    post:
+      summary: "Co-signer mode (`hanctl serve --cosigner`): the quorum leader's proposed attestation, re-derived here before it is signed"
+      security: [{apiKey: []}]
+      description: |
+        Internal, between oracle nodes (docs/chain.md "Quorum"); role ingest (the co-signer's key, held by its leader
+        in `quorum.cosigners[].key_file`). The co-signer re-parses and re-hashes `episode`, re-runs its own gate,
+        recomputes Q (taking only `novelty` from the leader), rebuilds the MotionAttestation with the leader's
+        timestamp and signs only when its digest equals `digest`; its own signing record never holds two digests
+        for one episodeHash. Runs on the validator pool.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [episode, attestation, digest]
+              properties:
+                episode: {$ref: "#/components/schemas/EpisodeRequest"}
+                attestation: {$ref: "#/components/schemas/TypedData"}
+                digest: {$ref: "#/components/schemas/Bytes32"}
+                novelty: {type: number, nullable: true, minimum: 0, maximum: 1}
+      responses:
+        "200": {description: signed, content: {application/json: {schema: {$ref: "#/components/schemas/Cosignature"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "409":
+          description: "attestation_differs (with differences and this node's validatorId), signing_conflict, timestamp_skew"
+          content: {application/json: {schema: {$ref: "#/components/schemas/CosignRefusal"}}}
+        "503": {$ref: "#/components/responses/Overload"}
+  /v1/cosign/checkpoint:
+    post:
+      summary: "Co-signer mode: the leader's reserved LogCheckpoint and the log entries it covers"
+      security: [{apiKey: []}]
+      description: |
+        Internal, role ingest. `entries` are the leaf data (attestation digests) from index `start` to the
+        checkpoint's treeSize. The co-signer compares them with its own copy of the log (the leaves of every
+        checkpoint it signed before; a difference is log_fork), recomputes the RFC 6962 root and signs only
+        when it equals rootHash; the new leaves are stored (fsync) before it signs. One checkpoint per tree size.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [checkpoint, digest, start, entries]
+              properties:
+                checkpoint: {$ref: "#/components/schemas/TypedData"}
+                digest: {$ref: "#/components/schemas/Bytes32"}
+                start: {type: integer, minimum: 0}
+                entries: {type: array, items: {$ref: "#/components/schemas/Bytes32"}}
+      responses:
+        "200": {description: signed, content: {application/json: {schema: {$ref: "#/components/schemas/Cosignature"}}}}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "409":
+          description: "checkpoint_differs (rootHash), log_fork, entries_missing (with `holds`: the leaves it has; ask again from there), signing_conflict, timestamp_skew"
+          content: {application/json: {schema: {$ref: "#/components/schemas/CosignRefusal"}}}
   /v1/claims:
     post:
       summary: Reward claims are hard-disabled

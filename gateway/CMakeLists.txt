@@ -14,7 +14,7 @@ target_include_directories(han_gateway PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # hnswlib (Debian libhnswlib-dev) is header-only under /usr/include/hnswlib.
 target_link_libraries(han_gateway PUBLIC han::eip712 han::validator han::registry nlohmann_json::nlohmann_json
-                                  PRIVATE tomlplusplus::tomlplusplus Threads::Threads)
+                                  PRIVATE han::chain tomlplusplus::tomlplusplus Threads::Threads)
 
 file(GLOB HAN_HANCTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hanctl/*.cpp)
 add_executable(hanctl ${HAN_HANCTL_SOURCES})

@@ -1,6 +1,6 @@
 // hanctl audit: reconciles a registry database with the oracle set and the on-chain anchors (issue 8).
 // Exit 0 only when everything reconciles; 1 with every discrepancy printed; 2 when it cannot run.
-// The --gateway URL mode (fetching entries over HTTP) comes with the server.
+// --db FILE reads a registry database; --gateway URL reads a running gateway's public log endpoints.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,21 +17,10 @@ namespace {
 using nlohmann::json;
 
 struct AuditCli {
-  std::string db, rpc, registry, oracles, state;
+  std::string db, gateway, rpc, registry, oracles, state;
   std::size_t quorum = 0;
   bool json_out = false;
 };
-
-std::vector<han::Address> parse_oracles(const std::string& list) {
-  std::vector<han::Address> out;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');) {
-    auto a = han::Address::parse(item);
-    if (!a) throw ExitError{2, "--oracles: " + describe(a.error())};
-    out.push_back(*a);
-  }
-  return out;
-}
 
 std::optional<han::chain::TrustedCheckpoint> read_state(const std::string& path) {
   if (path.empty() || !std::filesystem::exists(path)) return std::nullopt;
@@ -72,8 +61,10 @@ void print(const han::chain::AuditReport& r, bool as_json) {
 void run_audit(const AuditCli& o) {
   if (o.rpc.empty() != o.registry.empty()) throw ExitError{2, "--rpc and --registry go together"};
   han::chain::AuditOptions opts;
+  if (o.db.empty() == o.gateway.empty()) throw ExitError{2, "give --db FILE or --gateway URL"};
   opts.db_path = o.db;
-  opts.oracles = parse_oracles(o.oracles);
+  opts.gateway_url = o.gateway;
+  opts.oracles = parse_address_list(o.oracles, "--oracles");
   opts.quorum = o.quorum;
   opts.last_verified = read_state(o.state);
   std::optional<han::chain::RpcClient> rpc;
@@ -102,7 +93,8 @@ void run_audit(const AuditCli& o) {
 void register_audit_commands(CLI::App& app) {
   auto o = std::make_shared<AuditCli>();
   auto* cmd = app.add_subcommand("audit", "Reconcile a registry with the oracle set and the on-chain anchors");
-  cmd->add_option("--db", o->db, "Registry database file")->required();
+  cmd->add_option("--db", o->db, "Registry database file");
+  cmd->add_option("--gateway", o->gateway, "A running gateway (http://HOST:PORT): entries and checkpoints over HTTP");
   cmd->add_option("--rpc", o->rpc, "JSON-RPC URL of the chain node (with --registry)");
   cmd->add_option("--registry", o->registry, "ProofRegistry address (0x…)");
   cmd->add_option("--oracles", o->oracles, "Oracle addresses, comma-separated (default: ProofRegistry's set)");

@@ -6,6 +6,7 @@
 #include "han/eip712/json_strict.h"
 #include "han/eip712/keystore.h"
 #include "han/eip712/typed_data.h"
+#include "han/registry/quorum.h"
 #include "key_files.h"
 
 namespace hanctl {
@@ -109,6 +110,39 @@ void add_sign_typed(CLI::App& app) {
   });
 }
 
+// The signatures of a served document: "signatures" (the gateway's answer) or one "signature".
+std::vector<std::string> document_signatures(const json& doc) {
+  std::vector<std::string> out;
+  if (doc.contains("signatures") && doc["signatures"].is_array()) {
+    for (const auto& s : doc["signatures"]) out.push_back(s.is_string() ? s.get<std::string>() : std::string());
+  } else if (doc.contains("signature") && doc["signature"].is_string()) {
+    out.push_back(doc["signature"].get<std::string>());
+  }
+  return out;
+}
+
+// {"valid", "signers", "quorum", "reason"?}: m distinct signers of the set, every signature counting.
+json verify_quorum(const json& typed_data, const std::vector<std::string>& signatures, const han::registry::OracleSet& set) {
+  json out = {{"valid", false}, {"quorum", set.quorum}, {"signers", json::array()}};
+  auto refused = [&out](const std::string& why) {
+    out["reason"] = why;
+    return out;
+  };
+  auto hashes = han::eip712::hash_typed_data(typed_data);
+  if (!hashes) return refused("invalid typed data: " + describe(hashes.error()));
+  std::vector<han::Signature> sigs;
+  for (std::size_t i = 0; i < signatures.size(); ++i) {
+    auto s = han::Signature::from_hex(signatures[i]);
+    if (!s) return refused("signatures[" + std::to_string(i) + "]: " + describe(s.error()));
+    sigs.push_back(*s);
+  }
+  for (const auto& a : han::registry::check_quorum(hashes->digest, sigs, set).signers) out["signers"].push_back(a.checksummed());
+  auto q = han::registry::require_quorum(hashes->digest, sigs, set);
+  out["valid"] = q.ok();
+  if (!q) out["reason"] = describe(q.error());
+  return out;
+}
+
 void add_verify(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "verify", "Verify an EIP-712 signature; exit 0 with {\"valid\":true,…} or exit 1 with {\"valid\":false,…}");
@@ -123,6 +157,11 @@ void add_verify(CLI::App& app) {
   cmd->add_option("--expect-signer", *expect, "Also require this signer address");
   cmd->add_flag("--batch", *batch,
                 "Read {\"typedData\",\"signature\",\"expectSigner\"?} per stdin line; print one result per line");
+  auto oracles = std::make_shared<std::string>();
+  auto quorum = std::make_shared<std::size_t>(1);
+  cmd->add_option("--oracles", *oracles,
+                  "Oracle set (comma-separated): valid only with --quorum distinct signers of it and no other signer");
+  cmd->add_option("--quorum", *quorum, "Distinct oracle signatures required (with --oracles)")->capture_default_str();
   cmd->callback([=] {
     auto expected = expect->empty() ? std::nullopt : std::optional<std::string>(*expect);
     if (*batch) {
@@ -138,12 +177,22 @@ void add_verify(CLI::App& app) {
     }
     if (file->empty()) throw ExitError{2, "verify needs FILE (or - for stdin)"};
     json doc = read_json(*file);
-    std::string signature = *sig;
-    if (doc.is_object() && doc.contains("typedData")) {  // an attestation as the gateway answers it
-      if (signature.empty() && doc.contains("signature") && doc["signature"].is_string()) signature = doc["signature"];
+    std::vector<std::string> signatures;
+    if (!sig->empty()) signatures.push_back(*sig);
+    if (doc.is_object() && doc.contains("typedData")) {  // an attestation or checkpoint as the gateway answers it
+      if (signatures.empty()) signatures = document_signatures(doc);
       doc = doc["typedData"];
     }
-    if (signature.empty()) throw ExitError{2, "verify needs --signature (or a file with a signature field)"};
+    if (signatures.empty()) throw ExitError{2, "verify needs --signature (or a file with signatures)"};
+    if (!oracles->empty()) {
+      const han::registry::OracleSet set{parse_address_list(*oracles, "--oracles"), *quorum};
+      if (auto s = han::registry::check_oracle_set(set); !s) throw ExitError{2, "--oracles/--quorum: " + describe(s.error())};
+      const json v = verify_quorum(doc, signatures, set);
+      std::cout << v.dump(2) << "\n";
+      if (!v["valid"].get<bool>()) throw ExitError{1, ""};
+      return;
+    }
+    const std::string signature = signatures.front();
     Verification v = verify_typed(doc, signature, expected);
     std::cout << v.to_json().dump(2) << "\n";
     if (!v.valid) throw ExitError{1, ""};

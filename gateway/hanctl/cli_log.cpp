@@ -41,7 +41,8 @@ std::unique_ptr<han::registry::Registry> open_db(const std::string& path) {
 struct Options {
   std::string db;
   std::optional<std::uint64_t> size, index, from, to;
-  std::string proof_file, root, root1, root2, acked_file, signer;
+  std::string proof_file, root, root1, root2, acked_file, signer, oracles;
+  std::size_t quorum = 1;
   std::vector<std::string> checkpoints;
 };
 
@@ -101,11 +102,21 @@ TrustedRoots trusted_roots(const Options& o, std::uint64_t size_a, std::uint64_t
   if (!o.root1.empty()) t.add(size_a, root_option(o.root1, "--root1"), "--root1");
   if (!o.root2.empty()) t.add(size_b, root_option(o.root2, "--root2"), "--root2");
   if (o.checkpoints.empty()) return t;
-  if (o.signer.empty()) throw ExitError{2, "--checkpoint needs --signer (the oracle address you trust)"};
-  auto signer = han::Address::parse(o.signer);
-  if (!signer) throw ExitError{2, "--signer: " + describe(signer.error())};
+  if (o.signer.empty() == o.oracles.empty())
+    throw ExitError{2, "--checkpoint needs --signer (the oracle you trust) or --oracles A,B,C --quorum M"};
+  std::optional<han::Address> signer;
+  if (!o.signer.empty()) {
+    auto s = han::Address::parse(o.signer);
+    if (!s) throw ExitError{2, "--signer: " + describe(s.error())};
+    signer = *s;
+  }
+  const han::registry::OracleSet set{parse_address_list(o.oracles, "--oracles"), o.quorum};
+  if (!signer) {
+    if (auto s = han::registry::check_oracle_set(set); !s) throw ExitError{2, "--oracles/--quorum: " + describe(s.error())};
+  }
   for (const auto& file : o.checkpoints) {
-    auto cp = han::registry::verify_checkpoint_document(slurp_file(file), *signer);
+    auto cp = signer ? han::registry::verify_checkpoint_document(slurp_file(file), *signer)
+                     : han::registry::verify_checkpoint_document(slurp_file(file), set);
     if (!cp) fail(1, cp.error());
     t.add(cp->tree_size, cp->root, file);
   }
@@ -207,6 +218,10 @@ void register_log_commands(CLI::App& app) {
   verify_cmd->add_option("--checkpoint", opts->checkpoints,
                          "Signed LogCheckpoint {typedData, signature} giving a trusted root (repeatable)");
   verify_cmd->add_option("--signer", opts->signer, "Oracle address whose checkpoint signatures you trust");
+  verify_cmd->add_option("--oracles", opts->oracles,
+                         "Oracle set (comma-separated): each checkpoint needs --quorum distinct signers of it");
+  verify_cmd->add_option("--quorum", opts->quorum, "Distinct oracle signatures a checkpoint needs (with --oracles)")
+      ->capture_default_str();
   verify_cmd->callback([opts] { verify(*opts); });
 
   auto* db = app.add_subcommand("db", "Registry database maintenance");

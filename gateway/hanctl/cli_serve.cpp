@@ -19,15 +19,21 @@ namespace gw = han::gateway;
 
 struct ServeOptions {
   std::string data_dir, config, listen;
+  bool cosigner = false;
 };
 
 // The HTTP layer's view of the pipeline: every episode decision stays in the Pipeline.
 gw::http::EpisodeBackend backend_of(const gw::Pipeline& p) {
   gw::http::EpisodeBackend b;
-  b.submit_episode = [&p](const nlohmann::json& j) { return p.submit_episode(j); };
   b.validate_episode = [&p](const nlohmann::json& j) { return p.validate_episode(j); };
   b.attestation = [&p](std::string_view h) { return p.attestation(h); };
   b.latest_checkpoint = [&p] { return p.latest_checkpoint(); };
+  if (p.is_cosigner()) {  // takes work only from its leader, signs no checkpoint of its own
+    b.cosign_attestation = [&p](const nlohmann::json& j) { return p.cosign_attestation(j); };
+    b.cosign_checkpoint = [&p](const nlohmann::json& j) { return p.cosign_checkpoint(j); };
+    return b;
+  }
+  b.submit_episode = [&p](const nlohmann::json& j) { return p.submit_episode(j); };
   b.make_checkpoint = [&p] { return p.make_checkpoint(); };
   return b;
 }
@@ -48,7 +54,7 @@ void serve(const ServeOptions& o) {
   if (!config) throw ExitError{2, describe(config.error())};
   if (!o.listen.empty()) config->server.listen = o.listen;
   spdlog::set_pattern("%v");  // every line is one JSON object (http/json_log.h)
-  auto handle = gw::open_gateway(o.data_dir, *config);
+  auto handle = gw::open_gateway(o.data_dir, *config, o.cosigner);
   if (!handle) throw ExitError{2, describe(handle.error())};
   for (const auto& note : handle->notes) std::cerr << "serve: " << note << "\n";
 
@@ -61,7 +67,7 @@ void serve(const ServeOptions& o) {
   deps.signatures_made = [signer = handle->signer] { return signer->signatures_made(); };
   auto server = gw::http::Server::start(std::move(deps));
   if (!server) throw ExitError{2, describe(server.error())};
-  std::cout << "oracle " << handle->oracle_address << "\n"
+  std::cout << (o.cosigner ? "co-signer " : "") << "oracle " << handle->oracle_address << "\n"
             << "listening on http://" << (*server)->host() << ":" << (*server)->port() << std::endl;
 
   int sig = 0;
@@ -79,6 +85,9 @@ void register_serve_commands(CLI::App& app) {
   s->add_option("--data-dir", opts->data_dir, "Data folder (created on first run)")->required();
   s->add_option("--config", opts->config, "Gateway config (TOML; default config/gateway.toml)");
   s->add_option("--listen", opts->listen, "HOST:PORT (default from config: 127.0.0.1:8740; port 0 = any free)");
+  s->add_flag("--cosigner", opts->cosigner,
+              "Run as a quorum co-signer: own key, gate and signing record; signs only the leader's proposals it "
+              "re-derives (POST /v1/cosign/*), takes no episodes itself");
   s->callback([opts] { serve(*opts); });
 }
 

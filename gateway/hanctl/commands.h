@@ -1,11 +1,14 @@
 // hanctl subcommand groups. Each group lives in its own file and adds its subcommands to the app.
 #pragma once
 
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "han/eip712/result.h"
+#include "han/eip712/secp256k1.h"
 
 namespace hanctl {
 
@@ -40,5 +43,17 @@ struct ExitError {
   int code;
   std::string message;
 };
+
+/// A comma-separated list of addresses (--oracles A,B,C); exits 2 naming `option` on a bad one.
+inline std::vector<han::Address> parse_address_list(const std::string& list, const std::string& option) {
+  std::vector<han::Address> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) {
+    auto a = han::Address::parse(item);
+    if (!a) throw ExitError{2, option + ": " + describe(a.error())};
+    out.push_back(*a);
+  }
+  return out;
+}
 
 }  // namespace hanctl

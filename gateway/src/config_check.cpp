@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "han/gateway/config.h"
+#include "han/registry/quorum.h"
 
 namespace han::gateway {
 
@@ -60,6 +61,20 @@ Status check_limits(const GatewayConfig& c) {
   return ok_status();
 }
 
+// A leader needs m − 1 co-signers it can ask; a co-signer needs only the set (it may be empty there).
+Status check_quorum_config(const QuorumConfig& q) {
+  if (q.m < 1) return invalid("quorum.m", "must be ≥ 1");
+  if (q.m > 1 || !q.oracles.empty()) {
+    if (auto s = registry::check_oracle_set({q.oracles, q.m}); !s) {
+      return invalid(s.error().field == "quorum" ? "quorum.m" : "quorum.oracles", s.error().detail);
+    }
+    if (q.cosigners.size() + 1 < q.m) return invalid("quorum.cosigners", "fewer co-signers than m − 1");
+  }
+  if (q.timeout_ms < 1) return invalid("quorum.timeout_ms", "must be ≥ 1");
+  if (q.max_skew_s < 1 || q.max_skew_s > 3600) return invalid("quorum.max_skew_s", "must be in [1, 3600]");
+  return ok_status();
+}
+
 }  // namespace
 
 Status check_gateway_config(const GatewayConfig& c) {
@@ -71,6 +86,7 @@ Status check_gateway_config(const GatewayConfig& c) {
     return invalid("ledger." + v.error().field, v.error().detail);
   }
   if (auto q = check_quality(c.quality); !q) return q;
+  if (auto q = check_quorum_config(c.quorum); !q) return q;
   return check_limits(c);
 }
 

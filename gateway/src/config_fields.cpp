@@ -137,6 +137,48 @@ Status set_burn_mode(const toml::node& n, GatewayConfig& c, const std::string& n
   return ok_status();
 }
 
+Status set_oracles(const toml::node& n, GatewayConfig& c, const std::string& name) {
+  const auto* a = n.as_array();
+  if (!a) return invalid(name, "must be an array of addresses");
+  std::vector<Address> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    auto addr = get_address(*a->get(i), name + "[" + std::to_string(i) + "]");
+    if (!addr) return addr.error();
+    out.push_back(*addr);
+  }
+  c.quorum.oracles = std::move(out);
+  return ok_status();
+}
+
+// [{ url = "http://HOST:PORT", key_file = "PATH" }, …]
+Status set_cosigners(const toml::node& n, GatewayConfig& c, const std::string& name) {
+  const auto* a = n.as_array();
+  if (!a) return invalid(name, "must be an array of { url, key_file } tables");
+  std::vector<CosignerEndpoint> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string at = name + "[" + std::to_string(i) + "]";
+    const auto* t = a->get(i)->as_table();
+    if (!t) return invalid(at, "must be a table { url, key_file }");
+    CosignerEndpoint e;
+    for (const auto& [k, v] : *t) {
+      auto text = get_text(v, at + "." + std::string(k.str()));
+      if (!text) return text.error();
+      if (k.str() == "url") {
+        e.url = *text;
+      } else if (k.str() == "key_file") {
+        e.key_file = *text;
+      } else {
+        return invalid(at + "." + std::string(k.str()), "unknown key (url, key_file)");
+      }
+    }
+    if (!e.url.starts_with("http://")) return invalid(at + ".url", "must be http://HOST:PORT");
+    if (e.key_file.empty()) return invalid(at + ".key_file", "is required");
+    out.push_back(std::move(e));
+  }
+  c.quorum.cosigners = std::move(out);
+  return ok_status();
+}
+
 std::vector<Field> make_fields() {
   using C = GatewayConfig;
   std::vector<Field> f = {
@@ -190,6 +232,11 @@ std::vector<Field> make_fields() {
       plain("server", "rate_per_s", [](C& c) -> auto& { return c.server.rate_per_s; }),
       plain("server", "rate_burst", [](C& c) -> auto& { return c.server.rate_burst; }),
       plain("server", "checkpoint_interval_s", [](C& c) -> auto& { return c.server.checkpoint_interval_s; }),
+      plain("quorum", "m", [](C& c) -> auto& { return c.quorum.m; }),
+      {"quorum", "oracles", false, set_oracles},
+      {"quorum", "cosigners", false, set_cosigners},
+      plain("quorum", "timeout_ms", [](C& c) -> auto& { return c.quorum.timeout_ms; }),
+      plain("quorum", "max_skew_s", [](C& c) -> auto& { return c.quorum.max_skew_s; }),
   };
   return f;
 }
@@ -202,7 +249,7 @@ const std::vector<Field>& fields() {
 }
 
 const std::vector<std::string>& sections() {
-  static const std::vector<std::string> kSections = {"domain", "ledger", "quality", "episodes", "gate", "server"};
+  static const std::vector<std::string> kSections = {"domain", "ledger", "quality", "episodes", "gate", "server", "quorum"};
   return kSections;
 }
 

@@ -19,6 +19,9 @@ int status_for(const Error& e) {
       {"unlock_in_past", 400},               {"not_whole_credits", 400}, {"credits_overflow", 400},
       {"missing_event_id", 400},             {"missing_signature", 400}, {"index_out_of_range", 400},
       {"size_out_of_range", 400},            {"domain_mismatch", 400},   {"weak_api_key", 400},
+      // quorum (cosign*): too few co-signatures; a co-signer's refusals
+      {"quorum_not_met", 503},               {"attestation_differs", 409}, {"checkpoint_differs", 409},
+      {"log_fork", 409},                     {"entries_missing", 409},   {"timestamp_skew", 409},
   };
   if (auto it = kStatus.find(e.code); it != kStatus.end()) return it->second;
   // Every reader's code for malformed input (request fields, motions, embeddings, hashes).

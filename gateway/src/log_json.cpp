@@ -38,6 +38,10 @@ json checkpoint_json(const registry::StoredCheckpoint& c, const eip712::Domain& 
 }
 
 
+json attestation_entry_json(const registry::StoredAttestation& s, const eip712::Domain& domain) {
+  return {{"typedData", eip712::to_typed_data(s.attestation, domain)}, {"signatures", signatures_json(s.signatures)}};
+}
+
 json attestation_json(const registry::StoredAttestation& s, const eip712::Domain& domain, const json& inclusion_proof) {
   return {{"typedData", eip712::to_typed_data(s.attestation, domain)},
           {"signatures", signatures_json(s.signatures)},

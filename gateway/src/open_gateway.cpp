@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <filesystem>
 
+#include "cosign_client.h"
 #include "han/gateway/key_files.h"
 #include "han/gateway/pipeline.h"
 #include "han/gateway/signer.h"
@@ -63,10 +64,10 @@ Result<std::shared_ptr<OracleSigner>> oracle_key(const GatewayPaths& p, const Ga
 GatewayPaths gateway_paths(const std::string& data_dir) {
   const fs::path dir = fs::path(data_dir) / kPrivateDir;
   return {dir.string(), (dir / "registry.db").string(), (dir / "oracle.keystore.json").string(),
-          (dir / "oracle.password").string()};
+          (dir / "oracle.password").string(), (dir / "cosigned_log.bin").string()};
 }
 
-Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config) {
+Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config, bool cosigner) {
   if (auto c = check_gateway_config(config); !c) return c.error();
   GatewayHandle h;
   h.paths = gateway_paths(data_dir);
@@ -83,7 +84,15 @@ Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayCon
   auto gate = validator::load_gate(config.robots_dir, config.robot, config.gate_config_path);
   if (!gate) return gate.error();
   h.gate = std::make_shared<const validator::Gate>(std::move(*gate));
-  auto pipeline = Pipeline::create({config, h.registry, h.gate, h.signer, {}});
+  PipelineDeps deps{config, h.registry, h.gate, h.signer, {}, nullptr, {}};
+  if (cosigner) {
+    deps.cosign_log_path = h.paths.cosign_log;
+  } else if (!config.quorum.cosigners.empty() || config.quorum.m > 1) {
+    auto client = CosignClient::create(config.quorum, h.signer->addresses().front());
+    if (!client) return client.error();
+    deps.cosigners = std::move(*client);
+  }
+  auto pipeline = Pipeline::create(std::move(deps));
   if (!pipeline) return pipeline.error();
   h.pipeline = std::move(*pipeline);
   return h;

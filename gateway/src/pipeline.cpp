@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "han/gateway/log_json.h"
+#include "cosign_client.h"
 #include "pipeline_impl.h"
 
 namespace han::gateway {
@@ -44,6 +45,11 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(PipelineDeps deps) {
     return make_error("config_invalid", "the gate's robot is not gate.robot", "gate.robot");
   }
   auto impl = std::make_unique<Impl>(std::move(deps));
+  if (!impl->deps.cosign_log_path.empty()) {
+    auto log = CosignLog::open(impl->deps.cosign_log_path);
+    if (!log) return log.error();
+    impl->cosign_log = std::move(*log);
+  }
   // The novelty corpus lives in the registry; the index is rebuilt from it on every start.
   Status failed = ok_status();
   auto visited = impl->deps.registry->for_each_embedding([&](const registry::StoredEmbedding& e) {
@@ -90,8 +96,17 @@ Answer Pipeline::latest_checkpoint() const {
   return Answer{200, checkpoint_json(**latest, impl_->domain()), {}};
 }
 
+bool Pipeline::is_cosigner() const { return impl_->cosign_log != nullptr; }
+
 Answer Pipeline::make_checkpoint() const {
-  auto made = impl_->deps.registry->make_checkpoint(impl_->now(), impl_->deps.signer->registry_signer());
+  const Impl& p = *impl_;
+  if (is_cosigner()) return error_answer(409, "cosigner_mode", "a co-signer signs only the leader's checkpoints");
+  auto made = p.deps.registry->make_checkpoint(
+      p.now(), registry::CheckpointSigner([&p](const registry::StoredCheckpoint& c) -> Result<std::vector<Signature>> {
+        if (!p.deps.cosigners) return p.deps.signer->sign(c.digest);
+        return p.deps.cosigners->complete(p.deps.cosigners->checkpoint(c, p.domain(), *p.deps.registry),
+                                          *p.deps.signer, c.digest);
+      }));
   if (!made) return answer_error(made.error());
   return Answer{200, checkpoint_json(*made, impl_->domain()), {}};
 }

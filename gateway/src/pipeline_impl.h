@@ -1,6 +1,9 @@
 // Internal: the Pipeline's state, shared by pipeline.cpp (set-up and reads) and pipeline_submit.cpp.
 #pragma once
 
+#include <mutex>
+
+#include "cosign_log.h"
 #include "episode_locks.h"
 #include "han/gateway/novelty.h"
 #include "han/gateway/pipeline.h"
@@ -12,6 +15,8 @@ struct Pipeline::Impl {
   PipelineDeps deps;
   NoveltyIndex novelty;
   mutable EpisodeLocks locks;
+  std::unique_ptr<CosignLog> cosign_log;  ///< co-signer mode only
+  mutable std::mutex cosign_checkpoint_mu;  ///< one checkpoint proposal at a time against cosign_log
 
   explicit Impl(PipelineDeps d);
   std::uint64_t now() const { return deps.clock(); }
@@ -22,6 +27,11 @@ struct Pipeline::Impl {
 };
 
 /// An Error as its Answer (status from status_for).
-inline Answer answer_error(const Error& e) { return error_answer(status_for(e), e); }
+/// A 503 (busy database, too few co-signers) says when to retry.
+inline Answer answer_error(const Error& e) {
+  Answer a = error_answer(status_for(e), e);
+  if (a.status == 503) a.retry_after_s = 5;
+  return a;
+}
 
 }  // namespace han::gateway

@@ -6,7 +6,9 @@
 #include "episode_request.h"
 #include "han/eip712/oracle_types.h"
 #include "han/gateway/log_json.h"
+#include "cosign_client.h"
 #include "pipeline_impl.h"
+#include "pipeline_steps.h"
 #include "provenance.h"
 #include "quality.h"
 
@@ -15,22 +17,6 @@ namespace han::gateway {
 namespace {
 
 using nlohmann::json;
-
-// Everything steps 4–7 work out before anything is recorded.
-struct Assessed {
-  EpisodeRequest request;
-  Bytes32 episode_hash;
-  Address device;
-  std::optional<double> novelty;
-  validator::GateResult gate;
-  eip712::PhysicsMetrics physics;
-  double quality = 0;
-  std::vector<std::string> flags;
-};
-
-RequestLimits request_limits(const Pipeline::Impl& p) {
-  return {&p.deps.config, p.deps.gate->robot().profile.joints};
-}
 
 // Submitted physics numbers are never trusted: each one given is compared with the gate's and flagged when
 // it differs by more than 5 %.
@@ -82,6 +68,15 @@ std::string reason_text(const R& r) {
   }
 }
 
+}  // namespace
+
+namespace submit_steps {
+
+RequestLimits request_limits(const Pipeline::Impl& p) {
+  return {&p.deps.config, p.deps.gate->robot().profile.joints};
+}
+
+
 eip712::MotionAttestation attestation_of(const Assessed& a, std::uint64_t timestamp) {
   eip712::MotionAttestation m;
   m.episode_hash = a.episode_hash;
@@ -95,12 +90,9 @@ eip712::MotionAttestation attestation_of(const Assessed& a, std::uint64_t timest
   return m;
 }
 
-}  // namespace
-
-namespace submit_steps {
 
 // Steps 1–3. Nothing is recorded for any failure here.
-Result<Assessed> admit(const Pipeline::Impl& p, const json& body) {
+Result<Assessed> parse_and_hash(const Pipeline::Impl& p, const json& body) {
   auto request = parse_episode_request(body, request_limits(p));
   if (!request) return request.error();
   Assessed a;
@@ -109,21 +101,31 @@ Result<Assessed> admit(const Pipeline::Impl& p, const json& body) {
     return make_error("episode_hash_mismatch",
                       "episodeHash differs from the hash of the motion (" + a.episode_hash.hex() + ")", "episodeHash");
   }
-  auto device = check_provenance(*request, a.episode_hash, *p.deps.registry, p.deps.config.episodes, p.now());
-  if (!device) return device.error();
-  a.device = *device;
   a.request = std::move(*request);
   return a;
 }
 
-// Steps 4 (novelty), 5 and 6.
-Status assess(const Pipeline::Impl& p, Assessed& a) {
+Result<Assessed> admit(const Pipeline::Impl& p, const json& body) {
+  auto a = parse_and_hash(p, body);
+  if (!a) return a.error();
+  auto device = check_provenance(a->request, a->episode_hash, *p.deps.registry, p.deps.config.episodes, p.now());
+  if (!device) return device.error();
+  a->device = *device;
+  return a;
+}
+
+// Step 4: novelty against this node's corpus.
+Status novelty(const Pipeline::Impl& p, Assessed& a) {
+  if (a.request.embedding.empty()) return ok_status();
+  auto d = p.novelty.nearest_distance(a.request.task, a.request.embedding);
+  if (!d) return d.error();
+  a.novelty = novelty_from_distance(*d, p.deps.config.quality.novelty_alpha);
+  return ok_status();
+}
+
+// Steps 5 and 6 (the novelty already set).
+Status gate_and_quality(const Pipeline::Impl& p, Assessed& a) {
   const QualityConfig& q = p.deps.config.quality;
-  if (!a.request.embedding.empty()) {
-    auto d = p.novelty.nearest_distance(a.request.task, a.request.embedding);
-    if (!d) return d.error();
-    a.novelty = novelty_from_distance(*d, q.novelty_alpha);
-  }
   validator::GateOptions options;
   options.keep_series = false;
   auto gate = p.deps.gate->run(a.request.motion, options);
@@ -164,7 +166,19 @@ Answer reject(const Pipeline::Impl& p, const Assessed& a) {
 
 // Steps 8–10: reserve the digest (reusing an earlier reservation's timestamp), sign only what the record
 // allows, then accept in one transaction.
-Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, const Assessed& a) {
+// The oracle signature(s) of a reserved attestation digest: this key alone, or m of the oracle set when
+// this node leads a quorum (the co-signers re-derive it from `body`; fewer than m: quorum_not_met, nothing
+// signed here).
+Result<std::vector<Signature>> sign_attestation(const Pipeline::Impl& p, const Assessed& a,
+                                                const eip712::MotionAttestation& att, const Bytes32& digest,
+                                                const json& body) {
+  if (!p.deps.cosigners) return p.deps.signer->sign(digest);
+  const auto& c = *p.deps.cosigners;
+  return c.complete(c.attestation(body, eip712::to_typed_data(att, p.domain()), digest, a.novelty), *p.deps.signer,
+                    digest);
+}
+
+Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, const Assessed& a, const json& body) {
   registry::Registry& reg = *p.deps.registry;
   const ByteView subject = a.episode_hash.view();
   auto earlier = reg.signing_reservation(registry::SigningKind::attestation, subject);
@@ -177,7 +191,7 @@ Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, const Assessed& a) {
   r.attestation = att;
   r.signatures = reserved->signatures;
   if (r.signatures.empty()) {
-    auto sigs = p.deps.signer->sign(reserved->digest);
+    auto sigs = sign_attestation(p, a, att, reserved->digest, body);
     if (!sigs) return sigs.error();
     r.signatures = std::move(*sigs);
   }
@@ -210,6 +224,7 @@ Answer answer_stored(const Pipeline::Impl& p, const registry::StoredAttestation&
 
 Answer Pipeline::submit_episode(const nlohmann::json& request) const {
   using namespace submit_steps;
+  if (is_cosigner()) return error_answer(409, "cosigner_mode", "a co-signer takes episodes only from its leader");
   auto admitted = admit(*impl_, request);
   if (!admitted) return answer_error(admitted.error());
   Assessed& a = *admitted;
@@ -218,14 +233,16 @@ Answer Pipeline::submit_episode(const nlohmann::json& request) const {
   auto known = impl_->deps.registry->find_attestation(a.episode_hash);
   if (!known) return answer_error(known.error());
   if (*known) return answer_stored(*impl_, **known, 200);
-  if (auto s = assess(*impl_, a); !s) return answer_error(s.error());
+  if (auto s = novelty(*impl_, a); !s) return answer_error(s.error());
+  if (auto s = gate_and_quality(*impl_, a); !s) return answer_error(s.error());
   if (a.gate.band == 0) return reject(*impl_, a);
-  auto out = attest(*impl_, a);
+  auto out = attest(*impl_, a, request);
   if (!out) return answer_error(out.error());
   return answer_stored(*impl_, out->stored, out->duplicate ? 200 : 201);
 }
 
 Answer Pipeline::validate_episode(const nlohmann::json& request) const {
+  using submit_steps::request_limits;
   auto robot = request.find("robot");
   if (robot != request.end() && (!robot->is_string() || *robot != impl_->deps.config.robot)) {
     return error_answer(400, "unknown_robot", "this gateway validates " + impl_->deps.config.robot, "robot");

@@ -24,3 +24,16 @@ endfunction()
 han_add_chain_test(chain_e2e_tests test_chain_e2e.cpp test_publisher_crash.cpp test_audit.cpp)
 target_compile_definitions(chain_e2e_tests PRIVATE HAN_HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(chain_e2e_tests hanctl)
+
+# Issue 8 must-show: three `hanctl serve` processes (a leader, two co-signers; m = 2) on one hardhat node.
+han_add_chain_test(quorum_e2e_tests test_quorum_e2e.cpp)
+target_link_libraries(quorum_e2e_tests PRIVATE han::validator Boost::headers)
+target_compile_definitions(quorum_e2e_tests PRIVATE HAN_HANCTL="$<TARGET_FILE:hanctl>")
+add_dependencies(quorum_e2e_tests hanctl)
+
+# The quorum pieces without chain or server (fast): the quorum check, [quorum] config, a co-signer's log copy.
+add_executable(quorum_unit_tests test_quorum_unit.cpp)
+target_link_libraries(quorum_unit_tests PRIVATE han::gateway han::registry GTest::gtest GTest::gtest_main)
+target_include_directories(quorum_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/registry ${CMAKE_SOURCE_DIR}/gateway/src)
+add_test(NAME quorum_unit_tests COMMAND quorum_unit_tests)
+set_tests_properties(quorum_unit_tests PROPERTIES LABELS "fast")

@@ -22,5 +22,6 @@ void add_episode_routes(Router& router, const RouteContext& ctx);  ///< episodes
 void add_log_routes(Router& router, const RouteContext& ctx);      ///< entries, inclusion and consistency proofs
 void add_ledger_routes(Router& router, const RouteContext& ctx);   ///< devices, veHAN, credits, eligibility, claims
 void add_ops_routes(Router& router, const RouteContext& ctx);      ///< validator, healthz, metrics
+void add_cosign_routes(Router& router, const RouteContext& ctx);   ///< a leader's proposals to a co-signer
 
 }  // namespace han::gateway::http

@@ -72,6 +72,7 @@ struct Server::Impl {
     add_log_routes(router, route_ctx);
     add_ledger_routes(router, route_ctx);
     add_ops_routes(router, route_ctx);
+    add_cosign_routes(router, route_ctx);
   }
 
   void accept() {

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "han/eip712/result.h"
 #include "han/registry/config.h"
@@ -50,6 +51,21 @@ struct QualityConfig {
   unsigned ann_ef_search = 64;                                 ///< hnswlib query beam
 };
 
+/// One co-signer the leader asks (a `hanctl serve --cosigner` node).
+struct CosignerEndpoint {
+  std::string url;       ///< http://HOST:PORT
+  std::string key_file;  ///< owner-only file holding the co-signer's API key (role ingest) for this leader
+};
+
+/// [quorum] (SPEC §3.3): m of n oracle keys on separate nodes. m = 1 and no oracles: this node's key alone.
+struct QuorumConfig {
+  std::size_t m = 1;                        ///< distinct oracle signatures an attestation or checkpoint needs
+  std::vector<Address> oracles;             ///< the registered oracle set (this node's address included)
+  std::vector<CosignerEndpoint> cosigners;  ///< the leader's co-signers, asked in parallel
+  unsigned timeout_ms = 10000;              ///< the leader waits this long for the co-signers' answers
+  std::uint64_t max_skew_s = 300;           ///< a co-signer refuses a leader timestamp further from its clock
+};
+
 /// The gateway's registry defaults: base capacity > 0, so a fresh contributor's submissions are eligible.
 inline registry::RegistryConfig default_registry_config() {
   registry::RegistryConfig c;
@@ -66,6 +82,7 @@ struct GatewayConfig {
   std::string robot = "unitree_g1";      ///< [gate] robot name (robots/<name>/)
   std::string gate_config_path;          ///< [gate] path of gate.json (default HAN_CONFIG_DIR/gate.json)
   std::string robots_dir;                ///< [gate] robots folder (default the project's robots/)
+  QuorumConfig quorum;                   ///< [quorum]
 };
 
 /// Reads `path` (the default file when empty), then the environment overrides.

@@ -14,6 +14,8 @@ nlohmann::json consistency_proof_json(std::uint64_t from, std::uint64_t to, cons
                                       const std::vector<Bytes32>& proof);
 /// {typedData, signatures, digest, treeSize, rootHash}
 nlohmann::json checkpoint_json(const registry::StoredCheckpoint& c, const eip712::Domain& domain);
+/// {typedData, signatures}: a log entry's attestation (GET /v1/log/entries?attestations=true)
+nlohmann::json attestation_entry_json(const registry::StoredAttestation& s, const eip712::Domain& domain);
 /// {typedData, signatures, digest, logIndex, inclusionProof, band, metrics}
 nlohmann::json attestation_json(const registry::StoredAttestation& s, const eip712::Domain& domain,
                                 const nlohmann::json& inclusion_proof);

@@ -22,6 +22,7 @@
 namespace han::gateway {
 
 class OracleSigner;  // signer.h: the oracle key(s); counts its signatures (tests read the count)
+class CosignClient;  // cosign_client.h (internal): a quorum leader's calls to its co-signers
 
 /// Unix seconds; injectable for tests.
 using Clock = std::function<std::uint64_t()>;
@@ -32,6 +33,10 @@ struct PipelineDeps {
   std::shared_ptr<const validator::Gate> gate;
   std::shared_ptr<OracleSigner> signer;
   Clock clock;  ///< empty = system clock
+  /// Quorum leader (config [quorum] with co-signers): asks them before anything is signed or recorded.
+  std::shared_ptr<const CosignClient> cosigners;
+  /// Co-signer mode (`hanctl serve --cosigner`): its copy of the leader's log leaves; empty = not one.
+  std::string cosign_log_path;
 };
 
 class Pipeline {
@@ -48,8 +53,17 @@ class Pipeline {
   Answer attestation(std::string_view episode_hash_hex) const;
   /// GET /v1/log/checkpoint: {typedData, signatures, digest, treeSize, rootHash}; 404 before the first.
   Answer latest_checkpoint() const;
-  /// POST /v1/log/checkpoint and the timer: reserve, then sign, a checkpoint of the current tree.
+  /// POST /v1/log/checkpoint and the timer: reserve, then sign, a checkpoint of the current tree
+  /// (co-signed by m oracles in quorum mode, or 503 quorum_not_met and nothing stored).
   Answer make_checkpoint() const;
+
+  // Co-signer mode (docs/chain.md "Quorum"): the leader's proposals, checked against this node's own gate,
+  // signing record and copy of the log; 200 {signature, signer, digest} or a refusal naming what differs.
+  /// POST /v1/cosign/attestation {episode, attestation, digest, novelty}.
+  Answer cosign_attestation(const nlohmann::json& request) const;
+  /// POST /v1/cosign/checkpoint {checkpoint, digest, start, entries}.
+  Answer cosign_checkpoint(const nlohmann::json& request) const;
+  bool is_cosigner() const;
 
   const registry::Registry& registry() const;
   const validator::Gate& gate() const;
@@ -74,6 +88,7 @@ int status_for(const Error& e);
 /// Outside development mode the keystore and password file must already be there.
 struct GatewayPaths {
   std::string private_dir, database, keystore, password;
+  std::string cosign_log;  ///< co-signer mode: its copy of the leader's log leaves
 };
 GatewayPaths gateway_paths(const std::string& data_dir);
 
@@ -86,6 +101,8 @@ struct GatewayHandle {
   std::vector<std::string> notes;
   GatewayPaths paths;
 };
-Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config);
+/// `cosigner`: `hanctl serve --cosigner` (own key, gate and signing record; signs only what it re-derived).
+/// Otherwise a quorum config with co-signers makes this node their leader.
+Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config, bool cosigner = false);
 
 }  // namespace han::gateway

@@ -26,6 +26,9 @@ struct EpisodeBackend {
   std::function<Answer(std::string_view)> attestation;            ///< GET /v1/attestations/{hash}
   std::function<Answer()> latest_checkpoint;                      ///< GET /v1/log/checkpoint
   std::function<Answer()> make_checkpoint;                        ///< POST /v1/log/checkpoint, the timer
+  /// Co-signer mode only (`hanctl serve --cosigner`); empty: the endpoints answer 503 not_ready.
+  std::function<Answer(const nlohmann::json&)> cosign_attestation;  ///< POST /v1/cosign/attestation
+  std::function<Answer(const nlohmann::json&)> cosign_checkpoint;   ///< POST /v1/cosign/checkpoint
 };
 
 struct ServerDeps {

@@ -1,0 +1,226 @@
+// Co-signer mode (SPEC §3.3, docs/chain.md "Quorum"): a leader's proposal is signed only when this node,
+// with its own gate, config and signing record, derives the same digest. The episode is re-parsed and
+// re-hashed, the gate re-run, Q recomputed (novelty is the one input taken from the leader: it depends on
+// the leader's whole corpus), the attestation rebuilt with the leader's timestamp; a checkpoint only when
+// the root recomputed over this node's own copy of the log plus the entries it was sent is the leader's.
+#include <cmath>
+
+#include "han/eip712/oracle_types.h"
+#include "han/gateway/signer.h"
+#include "pipeline_impl.h"
+#include "pipeline_steps.h"
+
+namespace han::gateway {
+
+namespace {
+
+using nlohmann::json;
+using namespace submit_steps;
+
+Answer refuse(int status, const std::string& code, const std::string& detail, const std::string& field) {
+  return error_answer(status, code, detail, field);
+}
+
+Answer signed_answer(const Signature& sig, const Address& signer, const Bytes32& digest) {
+  return Answer{200, {{"signature", sig.hex()}, {"signer", signer.checksummed()}, {"digest", digest.hex()}}, {}};
+}
+
+// Every message field (physics.* inside) where the two attestations differ, with both values.
+json differences(const eip712::MotionAttestation& leader, const eip712::MotionAttestation& ours,
+                 const eip712::Domain& d) {
+  json out = json::array();
+  json a = eip712::to_typed_data(leader, d)["message"], b = eip712::to_typed_data(ours, d)["message"];
+  for (const auto& [key, value] : a.items()) {
+    if (value.is_object()) {
+      for (const auto& [k, v] : value.items()) {
+        if (b[key][k] != v) out.push_back({{"field", key + "." + k}, {"leader", v}, {"cosigner", b[key][k]}});
+      }
+    } else if (b[key] != value) {
+      out.push_back({{"field", key}, {"leader", value}, {"cosigner", b[key]}});
+    }
+  }
+  return out;
+}
+
+Result<Bytes32> digest_field(const json& body) {
+  if (!body.contains("digest") || !body["digest"].is_string())
+    return make_error("missing_field", "digest is required", "digest");
+  auto d = Bytes32::from_hex(body["digest"].get<std::string>());
+  if (!d) return make_error("invalid_field", "digest must be 0x + 32 bytes of hex", "digest");
+  return *d;
+}
+
+Result<std::optional<double>> novelty_field(const json& body) {
+  if (!body.contains("novelty") || body["novelty"].is_null()) return std::optional<double>();
+  if (!body["novelty"].is_number()) return make_error("invalid_field", "novelty must be a number or null", "novelty");
+  const double n = body["novelty"].get<double>();
+  if (!(n >= 0 && n <= 1)) return make_error("invalid_field", "novelty must be in [0, 1]", "novelty");
+  return std::optional<double>(n);
+}
+
+Status check_skew(const Pipeline::Impl& p, std::uint64_t timestamp) {
+  const std::uint64_t now = p.now(), skew = p.deps.config.quorum.max_skew_s;
+  if (timestamp + skew < now || timestamp > now + skew)
+    return make_error("timestamp_skew", "the proposed timestamp is more than " + std::to_string(skew) +
+                                            " s from this co-signer's clock", "timestamp");
+  return ok_status();
+}
+
+// Reserve in this node's signing record, sign, record, then answer: never two digests for one subject.
+Answer reserve_and_sign(const Pipeline::Impl& p, registry::SigningKind kind, ByteView subject, const Bytes32& digest,
+                        std::uint64_t timestamp) {
+  registry::Registry& reg = *p.deps.registry;
+  auto reserved = reg.reserve_signing(kind, subject, digest, timestamp);
+  if (!reserved) return answer_error(reserved.error());
+  std::vector<Signature> sigs = reserved->signatures;
+  if (sigs.empty()) {
+    auto made = p.deps.signer->sign(digest);
+    if (!made) return answer_error(made.error());
+    auto recorded = reg.record_signature(kind, subject, digest, *made);
+    if (!recorded) return answer_error(recorded.error());
+    sigs = *recorded;
+  }
+  return signed_answer(sigs.front(), p.deps.signer->addresses().front(), digest);
+}
+
+// An episode this node already co-signed: the same digest gets the recorded signature, another one never.
+std::optional<Answer> already_signed(const Pipeline::Impl& p, const Bytes32& episode_hash, const Bytes32& digest) {
+  auto earlier = p.deps.registry->signing_reservation(registry::SigningKind::attestation, episode_hash.view());
+  if (!earlier) return answer_error(earlier.error());
+  if (!*earlier || (*earlier)->signatures.empty()) return std::nullopt;
+  if ((*earlier)->digest != digest)
+    return refuse(409, "signing_conflict", "this co-signer signed another attestation of this episode", "digest");
+  return signed_answer((*earlier)->signatures.front(), p.deps.signer->addresses().front(), digest);
+}
+
+// The leader's typed data and digest, read under this node's domain.
+Result<eip712::MotionAttestation> proposed_attestation(const Pipeline::Impl& p, const json& body,
+                                                       const Bytes32& digest) {
+  if (!body.contains("attestation") || !body["attestation"].is_object())
+    return make_error("missing_field", "attestation (typed data) is required", "attestation");
+  auto att = eip712::motion_attestation_from_typed_data(body["attestation"], p.domain());
+  if (!att) return make_error(att.error().code, att.error().detail, "attestation." + att.error().field);
+  if (eip712::digest(*att, p.domain()) != digest)
+    return make_error("invalid_field", "digest is not the digest of the attestation", "digest");
+  return att;
+}
+
+}  // namespace
+
+Answer Pipeline::cosign_attestation(const nlohmann::json& body) const {
+  const Impl& p = *impl_;
+  if (!is_cosigner()) return refuse(409, "not_cosigner", "this node is not a co-signer", "");
+  auto digest = digest_field(body);
+  if (!digest) return answer_error(digest.error());
+  auto proposed = proposed_attestation(p, body, *digest);
+  if (!proposed) return answer_error(proposed.error());
+  auto novelty = novelty_field(body);
+  if (!novelty) return answer_error(novelty.error());
+  if (!body.contains("episode") || !body["episode"].is_object())
+    return refuse(400, "missing_field", "episode (the leader's request) is required", "episode");
+  auto a = parse_and_hash(p, body["episode"]);
+  if (!a) return answer_error(Error{a.error().code, a.error().detail, "episode." + a.error().field});
+  EpisodeLocks::Guard guard(p.locks, a->episode_hash);
+  if (auto done = already_signed(p, a->episode_hash, *digest)) return *done;
+  if (auto s = check_skew(p, proposed->timestamp); !s) return answer_error(s.error());
+  a->novelty = *novelty;
+  if (auto s = gate_and_quality(p, *a); !s) return answer_error(s.error());
+  const auto ours = attestation_of(*a, proposed->timestamp);
+  const json diff = differences(*proposed, ours, p.domain());
+  if (!diff.empty()) {
+    // Another validatorId explains every other difference: it is the field named.
+    const bool other_gate = proposed->validator_id != ours.validator_id;
+    Answer refused = refuse(409, "attestation_differs",
+                            "this co-signer derives another attestation (its validatorId " + a->gate.validator_id + ")",
+                            other_gate ? "validatorId" : diff.front()["field"].get<std::string>());
+    refused.body["differences"] = diff;
+    refused.body["validatorId"] = a->gate.validator_id;
+    return refused;
+  }
+  return reserve_and_sign(p, registry::SigningKind::attestation, a->episode_hash.view(), *digest, ours.timestamp);
+}
+
+namespace {
+
+// The signing record's subject of a checkpoint (as the registry keys its own): 8 bytes big-endian.
+Bytes tree_size_subject(std::uint64_t size) {
+  Bytes out(8);
+  for (int i = 7; i >= 0; --i, size >>= 8) out[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(size);
+  return out;
+}
+
+Result<std::vector<Bytes32>> entries_field(const json& body) {
+  if (!body.contains("entries") || !body["entries"].is_array())
+    return make_error("missing_field", "entries (leaf digests) are required", "entries");
+  std::vector<Bytes32> out;
+  for (std::size_t i = 0; i < body["entries"].size(); ++i) {
+    const json& e = body["entries"][i];
+    auto d = Bytes32::from_hex(e.is_string() ? e.get<std::string>() : std::string());
+    if (!d) return make_error("invalid_field", "an entry must be 0x + 32 bytes of hex", "entries[" + std::to_string(i) + "]");
+    out.push_back(*d);
+  }
+  return out;
+}
+
+// The leader's entries [start, start + n) against the leaves this node holds: the overlap must agree, and
+// together they must reach exactly the checkpoint's size. Returns the leaves this node does not hold yet.
+Result<std::vector<Bytes32>> new_leaves(const CosignLog& log, std::uint64_t start, const std::vector<Bytes32>& entries,
+                                        std::uint64_t tree_size) {
+  if (start > log.size())
+    return make_error("entries_missing", "this co-signer holds " + std::to_string(log.size()) + " leaves", "start");
+  if (start + entries.size() != tree_size)
+    return make_error("invalid_field", "start + entries must equal the checkpoint's treeSize", "entries");
+  for (std::uint64_t i = start; i < std::min(log.size(), tree_size); ++i) {
+    if (entries[i - start] != log.leaf(i))
+      return make_error("log_fork", "entry " + std::to_string(i) + " differs from the one this co-signer holds",
+                        "entries[" + std::to_string(i - start) + "]");
+  }
+  if (tree_size <= log.size()) return std::vector<Bytes32>{};
+  return std::vector<Bytes32>(entries.begin() + static_cast<std::ptrdiff_t>(log.size() - start), entries.end());
+}
+
+}  // namespace
+
+Answer Pipeline::cosign_checkpoint(const nlohmann::json& body) const {
+  const Impl& p = *impl_;
+  if (!is_cosigner()) return refuse(409, "not_cosigner", "this node is not a co-signer", "");
+  auto digest = digest_field(body);
+  if (!digest) return answer_error(digest.error());
+  if (!body.contains("checkpoint") || !body["checkpoint"].is_object())
+    return refuse(400, "missing_field", "checkpoint (typed data) is required", "checkpoint");
+  auto cp = eip712::log_checkpoint_from_typed_data(body["checkpoint"], p.domain());
+  if (!cp) return answer_error(Error{cp.error().code, cp.error().detail, "checkpoint." + cp.error().field});
+  if (eip712::digest(*cp, p.domain()) != *digest)
+    return refuse(400, "invalid_field", "digest is not the digest of the checkpoint", "digest");
+  if (!body.contains("start") || !body["start"].is_number_unsigned())
+    return refuse(400, "missing_field", "start (the first entry's index) is required", "start");
+  auto entries = entries_field(body);
+  if (!entries) return answer_error(entries.error());
+
+  std::lock_guard lock(p.cosign_checkpoint_mu);
+  CosignLog& held = *p.cosign_log;
+  const Bytes subject = tree_size_subject(cp->tree_size);
+  auto earlier = p.deps.registry->signing_reservation(registry::SigningKind::checkpoint, subject);
+  if (!earlier) return answer_error(earlier.error());
+  if (*earlier && (*earlier)->digest != *digest)
+    return refuse(409, "signing_conflict", "this co-signer signed another checkpoint of this tree size", "digest");
+  auto fresh = new_leaves(held, body["start"].get<std::uint64_t>(), *entries, cp->tree_size);
+  if (!fresh) {
+    Answer a = answer_error(fresh.error());
+    if (fresh.error().code == "entries_missing") a.body["holds"] = held.size();
+    return a;
+  }
+  const Bytes32 root = held.root_with(std::min(held.size(), cp->tree_size), *fresh);
+  if (root != cp->root_hash) {
+    Answer a = refuse(409, "checkpoint_differs", "the root over the entries is not the leader's", "rootHash");
+    a.body["differences"] = json::array({{{"field", "rootHash"}, {"leader", cp->root_hash.hex()}, {"cosigner", root.hex()}}});
+    return a;
+  }
+  if (!*earlier) {
+    if (auto s = check_skew(p, cp->timestamp); !s) return answer_error(s.error());
+  }
+  if (auto s = held.append(*fresh); !s) return answer_error(s.error());
+  return reserve_and_sign(p, registry::SigningKind::checkpoint, subject, *digest, cp->timestamp);
+}
+
+}  // namespace han::gateway
