@@ -1,13 +1,20 @@
-// The gate's speed on the zoo's walking motion: real-time factor (simulated s per wall s) of a full gate
-// run, and its ratio to a bare mj_step loop of the same model and timestep (same number of steps, from
-// the same first state, zero torques) measured in the same run. Usage: bench_validator [motion] [seconds]
+// The gate's speed. 1. On the zoo's walking motion: real-time factor (simulated s per wall s) of a full gate
+// run, and its ratio to a bare mj_step loop of the gate's model and timestep (same number of steps, from
+// the same first state, zero torques) measured in the same run. 2. `hanctl eval`'s runner on real motion
+// (the first N 10-s windows of a folder, 60 fps CSV): cases per second with 1 and with 2 worker threads,
+// and their ratio. The load average is printed beside both (the numbers mean little on a busy machine).
+// Usage: bench_validator [motion] [seconds] [eval_dir] [eval_cases]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include <stdlib.h>  // getloadavg
+
+#include "han/validator/eval.h"
 #include "han/validator/gate.h"
 #include "han/validator/gate_setup.h"
 #include "han/validator/zoo.h"
@@ -32,11 +39,48 @@ double bare_loop(const mjModel* m, const hv::Motion& motion, const hv::Robot& ro
   return seconds_since(t0);
 }
 
+void print_load() {
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3) std::printf("load average %.2f %.2f %.2f\n", load[0], load[1], load[2]);
+}
+
+// Wall seconds of run_eval over `cases` with `jobs` threads.
+double eval_wall(const hv::Gate& gate, const std::vector<hv::EvalCase>& cases, int jobs) {
+  hv::EvalRunOptions o;
+  o.jobs = jobs;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto rows = hv::run_eval(gate, cases, o);
+  return seconds_since(t0);
+}
+
+void bench_eval_scaling(const hv::Gate& gate, const std::string& dir, std::size_t count) {
+  hv::EvalLoadOptions lo;
+  lo.csv_fps = 60;
+  lo.window_s = 10;
+  lo.max_windows = 1;
+  auto cases = hv::load_eval_cases(dir, gate.robot(), lo);
+  if (!cases) {
+    std::printf("eval scaling skipped: %s\n", cases.error().detail.c_str());
+    return;
+  }
+  if (cases->size() > count) cases->resize(count);
+  print_load();
+  const double one = eval_wall(gate, *cases, 1);
+  const double two = eval_wall(gate, *cases, 2);
+  std::printf("eval, %zu windows of %s: --jobs 1 %.2f s (%.2f cases/s), --jobs 2 %.2f s (%.2f cases/s)\n",
+              cases->size(), dir.c_str(), one, static_cast<double>(cases->size()) / one, two,
+              static_cast<double>(cases->size()) / two);
+  std::printf("eval throughput, 2 jobs / 1 job: %.2f×\n", one / two);
+  print_load();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string name = argc > 1 ? argv[1] : "walk_0.5";
   const double seconds = argc > 2 ? std::atof(argv[2]) : 10.0;
+  const std::string eval_dir = argc > 3 ? argv[3] : HAN_SOURCE_DIR "/../shared/reference/motions/g1_moves";
+  const auto eval_cases = static_cast<std::size_t>(argc > 4 ? std::atoi(argv[4]) : 10);
   auto loaded = hv::load_gate(HAN_SOURCE_DIR "/robots", "unitree_g1", HAN_SOURCE_DIR "/config/gate.json");
   if (!loaded) {
     std::fprintf(stderr, "%s\n", loaded.error().detail.c_str());
@@ -49,6 +93,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s\n", name.c_str(), motion.error().detail.c_str());
     return 1;
   }
+  print_load();
   double best_gate = 1e300, sim_s = 0;
   for (int rep = 0; rep < 3; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -66,5 +111,6 @@ int main(int argc, char** argv) {
   std::printf("bare mj_step loop, same model and steps:          %.3f s wall, real-time factor %.1f\n", best_bare,
               sim_s / best_bare);
   std::printf("gate / bare mj_step: %.2f×\n", best_gate / best_bare);
+  if (eval_cases > 0) bench_eval_scaling(gate, eval_dir, eval_cases);
   return 0;
 }

@@ -78,12 +78,26 @@ void residual_at_com(const mjData* d, int root_body, const std::array<double, 6>
   mju_sub3(out + 3, torque, moment);
 }
 
-// Feedforward torques and the residual wrench from the contact-consistent inverse dynamics per sample.
+// The whole-body CoM, its velocity and the composite-inertia-averaged ω of the state whose kinematics,
+// CoM positions and CoM velocities `d` holds.
+void store_centroidal(const mjModel* m, const mjData* d, int k, TrackingReference& ref) {
+  const Centroidal c = centroidal_state(m, d);
+  mju_copy3(ref.com.data() + 3 * k, c.com.data());
+  mju_copy3(ref.com_vel.data() + 3 * k, c.com_vel.data());
+  mju_copy3(ref.ang_vel.data() + 3 * k, c.ang_vel.data());
+}
+
+// Per sample: feedforward torques and the residual wrench from the contact-consistent inverse dynamics,
+// and the centroidal state, read from the kinematics the solve leaves in `d` (mj_kinematics, mj_comPos and
+// mj_comVel of the same qpos and qvel: one pass of them per sample instead of two).
 void fill_dynamics(const Robot& robot, const mjModel* m, const QposLayout& layout, const ContactLayout& cl,
                    const Stage1Config& s1, TrackingReference& ref, mjData* d) {
   ContactDynamics dyn(m, layout, s1.dynamics);
   ref.feedforward.assign(static_cast<std::size_t>(ref.samples()) * m->nu, 0.0);
   ref.residual.assign(static_cast<std::size_t>(ref.samples()) * 6, 0.0);
+  ref.com.resize(static_cast<std::size_t>(ref.samples()) * 3);
+  ref.com_vel.resize(ref.com.size());
+  ref.ang_vel.resize(ref.com.size());
   std::vector<ContactPoint> active;
   for (int k = 0; k < ref.samples(); ++k) {
     active.clear();
@@ -96,23 +110,7 @@ void fill_dynamics(const Robot& robot, const mjModel* m, const QposLayout& layou
     double* ff = ref.feedforward.data() + static_cast<std::size_t>(k) * m->nu;
     for (std::size_t j = 0; j < r.joint_torque.size(); ++j) ff[robot.actuator_ids[j]] = r.joint_torque[j];
     residual_at_com(d, robot.root_body_id, r.residual, ref.residual.data() + static_cast<std::size_t>(k) * 6);
-  }
-}
-
-void fill_com(const mjModel* m, TrackingReference& ref, mjData* d) {
-  ref.com.resize(static_cast<std::size_t>(ref.samples()) * 3);
-  ref.com_vel.resize(ref.com.size());
-  ref.ang_vel.resize(ref.com.size());
-  for (int k = 0; k < ref.samples(); ++k) {
-    mju_copy(d->qpos, ref.qpos_at(k), m->nq);
-    mju_copy(d->qvel, ref.qvel_at(k), m->nv);
-    mj_kinematics(m, d);
-    mj_comPos(m, d);
-    mj_comVel(m, d);
-    const Centroidal c = centroidal_state(m, d);
-    mju_copy3(ref.com.data() + 3 * k, c.com.data());
-    mju_copy3(ref.com_vel.data() + 3 * k, c.com_vel.data());
-    mju_copy3(ref.ang_vel.data() + 3 * k, c.ang_vel.data());
+    store_centroidal(m, d, k, ref);
   }
 }
 
@@ -141,7 +139,6 @@ Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjM
                    d.get());
   moving_average_rows(ref.qacc, ref.nv, static_cast<int>(std::lround(accel_smoothing_s / ref.dt)));
   fill_dynamics(robot, m, *layout, *cl, s1config, ref, d.get());
-  fill_com(m, ref, d.get());
   return ref;
 }
 

@@ -31,6 +31,8 @@ Result<ModelPtr> load_mjcf(const std::string& path) {
   });
 }
 
+double gravity_of(const mjModel* m) { return mju_norm3(m->opt.gravity); }
+
 DataPtr make_data(const mjModel* m) { return DataPtr(mj_makeData(m)); }
 
 std::string mujoco_version() { return mj_versionString(); }

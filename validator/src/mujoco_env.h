@@ -46,6 +46,10 @@ auto guarded_mujoco(const std::string& code, const std::string& field, F&& f) ->
   }
 }
 
+/// |gravity| of the model: the validator's one source of g (m·g is the unit of the residual and the assist;
+/// the zoo's pendulum uses it too).
+double gravity_of(const mjModel* m);
+
 /// Loads an MJCF file. Fails with `model_load_failed` and MuJoCo's message.
 Result<ModelPtr> load_mjcf(const std::string& path);
 

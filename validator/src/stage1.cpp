@@ -60,9 +60,7 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
   const mjModel* m = robot.model.get();
   DataPtr d = make_data(m);
   ContactDynamics dyn(m, layout, config.dynamics);
-  const double g = std::sqrt(m->opt.gravity[0] * m->opt.gravity[0] + m->opt.gravity[1] * m->opt.gravity[1] +
-                             m->opt.gravity[2] * m->opt.gravity[2]);
-  const double mg = (robot.total_mass > 0 ? robot.total_mass : mj_getTotalmass(m)) * g;
+  const double mg = (robot.total_mass > 0 ? robot.total_mass : mj_getTotalmass(m)) * gravity_of(m);
   const std::size_t nj = layout.joint_dof_adr.size();
   const int count = samples.states.count;
   Stage1Series& s = r.series;

@@ -73,8 +73,6 @@ Centroidal centroidal_state(const mjModel* m, const mjData* d) {
   return c;
 }
 
-double gravity_of(const mjModel* m) { return mju_norm3(m->opt.gravity); }
-
 double mass_of(const mjModel* m) {
   double mass = 0;
   for (int b = 1; b < m->nbody; ++b) mass += m->body_mass[b];

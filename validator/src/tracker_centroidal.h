@@ -7,6 +7,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "mujoco_env.h"  // gravity_of
+
 namespace han::validator {
 
 struct Centroidal {
@@ -17,9 +19,6 @@ struct Centroidal {
 
 /// `d` needs kinematics, mj_comPos and mj_comVel of its state (mj_step1 or mj_forward provide them).
 Centroidal centroidal_state(const mjModel* m, const mjData* d);
-
-/// |gravity| of the model: the gate's one source of g (m·g is the unit of residual and assist).
-double gravity_of(const mjModel* m);
 
 /// Σ body masses of the model (the world body has none).
 double mass_of(const mjModel* m);

@@ -55,6 +55,17 @@ EvalRow evaluate(const Gate& gate, const EvalCase& c, const GateOptions& go) {
   return r;
 }
 
+// The cases longest first (by frames; ties in case order), so that the pool does not end on one long case
+// while the other workers idle. Rows still go to each case's own index.
+std::vector<std::size_t> longest_first(const std::vector<EvalCase>& cases) {
+  std::vector<std::size_t> order(cases.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return cases[a].motion.frames.size() > cases[b].motion.frames.size();
+  });
+  return order;
+}
+
 }  // namespace
 
 std::vector<EvalRow> run_eval(const Gate& gate, const std::vector<EvalCase>& cases, const EvalRunOptions& options) {
@@ -65,11 +76,13 @@ std::vector<EvalRow> run_eval(const Gate& gate, const std::vector<EvalCase>& cas
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t jobs = std::min<std::size_t>(options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : hw,
                                                  std::max<std::size_t>(cases.size(), 1));
+  const std::vector<std::size_t> order = longest_first(cases);
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex progress_mutex;
   auto worker = [&] {
-    for (std::size_t i = next++; i < cases.size(); i = next++) {
+    for (std::size_t n = next++; n < cases.size(); n = next++) {
+      const std::size_t i = order[n];
       rows[i] = evaluate(gate, cases[i], go);
       if (!options.progress) continue;
       std::lock_guard<std::mutex> lock(progress_mutex);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "han/validator/zoo.h"
+#include "mujoco_env.h"
 #include "zoo_build.h"
 #include "zoo_feasible.h"
 #include "zoo_preview.h"
@@ -23,7 +24,7 @@ Result<Motion> solve_gait(const ZooBody& body, const GaitPlan& plan, double T, d
   auto height = standing_com_height(body, root_z);
   if (!height) return height.error();
   const double dt = 1.0 / (kZooFps * kSubsteps);
-  const ZmpPreview preview(dt, *height, kPreviewS);
+  const ZmpPreview preview(dt, *height, kPreviewS, gravity_of(body.robot->model.get()));
   const auto frames = static_cast<std::size_t>(std::lround(T * kZooFps));
   std::vector<Eigen::Vector2d> zmp_ref;
   for (std::size_t k = 0; k <= frames * kSubsteps; ++k) zmp_ref.push_back(plan.at(static_cast<double>(k) * dt).zmp);

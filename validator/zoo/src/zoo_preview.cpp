@@ -28,10 +28,11 @@ Mat4 solve_dare(const Mat4& A, const Vec4& B, const Mat4& Q, double R) {
 
 }  // namespace
 
-ZmpPreview::ZmpPreview(double dt, double com_height, double preview_s) : dt_(dt), height_(com_height) {
+ZmpPreview::ZmpPreview(double dt, double com_height, double preview_s, double gravity)
+    : dt_(dt), height_(com_height), gravity_(gravity) {
   A_ << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
   B_ << dt * dt * dt / 6, dt * dt / 2, dt;
-  C_ << 1, 0, -com_height / kGravity;
+  C_ << 1, 0, -com_height / gravity;
   // Augmented with the tracking error: state [e; x] (Kajita 2003, eqs. 13–17).
   Mat4 At = Mat4::Zero();
   At(0, 0) = 1;

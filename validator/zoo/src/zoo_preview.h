@@ -12,22 +12,23 @@ namespace han::validator::zoo {
 
 class ZmpPreview {
  public:
-  /// `dt` the control period, `com_height` the pendulum height, `preview_s` the look-ahead.
-  ZmpPreview(double dt, double com_height, double preview_s);
+  /// `dt` the control period, `com_height` the pendulum height, `preview_s` the look-ahead, `gravity` |g|
+  /// of the robot's model (gravity_of).
+  ZmpPreview(double dt, double com_height, double preview_s, double gravity);
 
   /// CoM positions (x, y) at every reference sample, starting at rest above `zmp_ref.front()`. The
   /// reference is held at its last value beyond its end for the look-ahead.
   std::vector<Eigen::Vector2d> com_trajectory(const std::vector<Eigen::Vector2d>& zmp_ref) const;
 
   /// The cart-table ZMP of a CoM state (position, acceleration).
-  double zmp(double pos, double acc) const { return pos - height_ / kGravity * acc; }
+  double zmp(double pos, double acc) const { return pos - height_ / gravity_ * acc; }
 
   double dt() const { return dt_; }
-  static constexpr double kGravity = 9.81;
 
  private:
   double dt_;
   double height_;
+  double gravity_;
   Eigen::Matrix3d A_;
   Eigen::Vector3d B_;
   Eigen::RowVector3d C_;
