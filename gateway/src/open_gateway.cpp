@@ -84,15 +84,15 @@ Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayCon
   auto gate = validator::load_gate(config.robots_dir, config.robot, config.gate_config_path);
   if (!gate) return gate.error();
   h.gate = std::make_shared<const validator::Gate>(std::move(*gate));
-  PipelineDeps deps{config, h.registry, h.gate, h.signer, {}, nullptr, {}};
+  QuorumRole role;
   if (cosigner) {
-    deps.cosign_log_path = h.paths.cosign_log;
+    role.cosign_log_path = h.paths.cosign_log;
   } else if (!config.quorum.cosigners.empty() || config.quorum.m > 1) {
     auto client = CosignClient::create(config.quorum, h.signer->addresses().front());
     if (!client) return client.error();
-    deps.cosigners = std::move(*client);
+    role.cosigners = std::move(*client);
   }
-  auto pipeline = Pipeline::create(std::move(deps));
+  auto pipeline = Pipeline::create({config, h.registry, h.gate, h.signer, {}}, std::move(role));
   if (!pipeline) return pipeline.error();
   h.pipeline = std::move(*pipeline);
   return h;

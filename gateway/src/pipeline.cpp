@@ -36,7 +36,7 @@ Result<nlohmann::json> Pipeline::Impl::stored_body(const registry::StoredAttesta
   return attestation_json(s, domain(), inclusion_proof_json(*proof, *root));
 }
 
-Result<std::unique_ptr<Pipeline>> Pipeline::create(PipelineDeps deps) {
+Result<std::unique_ptr<Pipeline>> Pipeline::create(PipelineDeps deps, QuorumRole quorum) {
   if (!deps.registry || !deps.gate || !deps.signer) {
     return make_error("invalid_pipeline", "a pipeline needs a registry, a gate and a signer");
   }
@@ -45,8 +45,9 @@ Result<std::unique_ptr<Pipeline>> Pipeline::create(PipelineDeps deps) {
     return make_error("config_invalid", "the gate's robot is not gate.robot", "gate.robot");
   }
   auto impl = std::make_unique<Impl>(std::move(deps));
-  if (!impl->deps.cosign_log_path.empty()) {
-    auto log = CosignLog::open(impl->deps.cosign_log_path);
+  impl->quorum = std::move(quorum);
+  if (!impl->quorum.cosign_log_path.empty()) {
+    auto log = CosignLog::open(impl->quorum.cosign_log_path);
     if (!log) return log.error();
     impl->cosign_log = std::move(*log);
   }
@@ -103,8 +104,8 @@ Answer Pipeline::make_checkpoint() const {
   if (is_cosigner()) return error_answer(409, "cosigner_mode", "a co-signer signs only the leader's checkpoints");
   auto made = p.deps.registry->make_checkpoint(
       p.now(), registry::CheckpointSigner([&p](const registry::StoredCheckpoint& c) -> Result<std::vector<Signature>> {
-        if (!p.deps.cosigners) return p.deps.signer->sign(c.digest);
-        return p.deps.cosigners->complete(p.deps.cosigners->checkpoint(c, p.domain(), *p.deps.registry),
+        if (!p.quorum.cosigners) return p.deps.signer->sign(c.digest);
+        return p.quorum.cosigners->complete(p.quorum.cosigners->checkpoint(c, p.domain(), *p.deps.registry),
                                           *p.deps.signer, c.digest);
       }));
   if (!made) return answer_error(made.error());

@@ -13,6 +13,7 @@ namespace han::gateway {
 
 struct Pipeline::Impl {
   PipelineDeps deps;
+  QuorumRole quorum;
   NoveltyIndex novelty;
   mutable EpisodeLocks locks;
   std::unique_ptr<CosignLog> cosign_log;  ///< co-signer mode only

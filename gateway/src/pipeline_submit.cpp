@@ -172,8 +172,8 @@ Answer reject(const Pipeline::Impl& p, const Assessed& a) {
 Result<std::vector<Signature>> sign_attestation(const Pipeline::Impl& p, const Assessed& a,
                                                 const eip712::MotionAttestation& att, const Bytes32& digest,
                                                 const json& body) {
-  if (!p.deps.cosigners) return p.deps.signer->sign(digest);
-  const auto& c = *p.deps.cosigners;
+  if (!p.quorum.cosigners) return p.deps.signer->sign(digest);
+  const auto& c = *p.quorum.cosigners;
   return c.complete(c.attestation(body, eip712::to_typed_data(att, p.domain()), digest, a.novelty), *p.deps.signer,
                     digest);
 }

@@ -33,6 +33,10 @@ struct PipelineDeps {
   std::shared_ptr<const validator::Gate> gate;
   std::shared_ptr<OracleSigner> signer;
   Clock clock;  ///< empty = system clock
+};
+
+/// How this node takes part in a quorum (SPEC §3.3); empty: it signs alone. open_gateway fills it.
+struct QuorumRole {
   /// Quorum leader (config [quorum] with co-signers): asks them before anything is signed or recorded.
   std::shared_ptr<const CosignClient> cosigners;
   /// Co-signer mode (`hanctl serve --cosigner`): its copy of the leader's log leaves; empty = not one.
@@ -41,7 +45,7 @@ struct PipelineDeps {
 
 class Pipeline {
  public:
-  static Result<std::unique_ptr<Pipeline>> create(PipelineDeps deps);
+  static Result<std::unique_ptr<Pipeline>> create(PipelineDeps deps, QuorumRole quorum = {});
   ~Pipeline();
 
   /// POST /v1/episodes: 201 {typedData, signatures, digest, logIndex, inclusionProof, band, metrics};
