@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "han/validator/bands.h"
 #include "han/validator/motion_io.h"
@@ -172,6 +173,34 @@ TEST(Gate, TakesAControllerFactoryAndHashesIt) {
   EXPECT_FALSE(r->survived);  // the gate ran the plugged controller, not the built-in tracker
   EXPECT_EQ(r->fall_reason, "fall_height");
   EXPECT_EQ(r->validator_id, id.id.hex());
+}
+
+// A factory that throws on its `fail_at`-th make (1-based): Gate::create makes one for the validatorId,
+// Gate::run one per run.
+class ThrowingFactory final : public ControllerFactory {
+ public:
+  explicit ThrowingFactory(int fail_at) : fail_at_(fail_at) {}
+  std::unique_ptr<TrackingController> make(const Robot& robot, double budget) const override {
+    if (++made_ == fail_at_) throw std::runtime_error("factory broke");
+    return LimpFactory(0).make(robot, budget);
+  }
+
+ private:
+  int fail_at_;
+  mutable int made_ = 0;
+};
+
+TEST(Gate, AThrowingControllerIsAnErrorNotAnException) {
+  auto created = Gate::create(g1(), default_config(), std::make_shared<ThrowingFactory>(1));
+  ASSERT_FALSE(created.ok());
+  EXPECT_EQ(created.error().code, "controller_failed");
+  auto gate = Gate::create(g1(), default_config(), std::make_shared<ThrowingFactory>(2));
+  ASSERT_TRUE(gate.ok());
+  Result<GateResult> r = make_error("unset", "", "");
+  EXPECT_NO_THROW(r = gate->run(feasible("stand", 1.5)));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, "simulation_failed");
+  EXPECT_NE(r.error().detail.find("factory broke"), std::string::npos) << r.error().detail;
 }
 
 TEST(Gate, RefusesAnInvalidAssistBudget) {

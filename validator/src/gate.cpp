@@ -101,7 +101,12 @@ Result<Gate> Gate::create(Robot robot, GateConfig config, std::shared_ptr<const 
   robot.model = std::move(*model);
   if (!controller) controller = residual_force_tracker_factory(config.tracker);
   Gate gate(std::move(robot), std::move(config), std::move(controller));
-  gate.default_id_ = gate.compute_validator_id(gate.config_.tracker.assist_budget);
+  // A plugged-in factory may throw (bad_alloc, its own bug): an error here, never an exception.
+  auto id = guarded_mujoco("controller_failed", "controller", [&]() -> Result<ValidatorIdParts> {
+    return gate.compute_validator_id(gate.config_.tracker.assist_budget);
+  });
+  if (!id) return id.error();
+  gate.default_id_ = std::move(*id);
   return gate;
 }
 
