@@ -7,10 +7,10 @@
 #include <mutex>
 #include <thread>
 
+#include "eval_row.h"
 #include "han/validator/eval.h"
 
 namespace han::validator {
-namespace {
 
 EvalRow row_of(const EvalCase& c) {
   EvalRow r;
@@ -21,6 +21,8 @@ EvalRow row_of(const EvalCase& c) {
   r.start_s = c.start_s;
   return r;
 }
+
+namespace {
 
 EvalRow evaluate(const Gate& gate, const EvalCase& c, const GateOptions& go) {
   EvalRow r = row_of(c);

@@ -1,4 +1,5 @@
 // `hanctl eval --stage1-only`: stage 1 of every case, without the simulation.
+#include "eval_row.h"
 #include "han/validator/eval.h"
 #include "stage1_result.h"
 
@@ -9,12 +10,7 @@ std::vector<EvalRow> run_eval_stage1(const Gate& gate, const std::vector<EvalCas
   std::vector<EvalRow> rows;
   rows.reserve(cases.size());
   for (const EvalCase& c : cases) {
-    EvalRow r;
-    r.name = c.name;
-    r.clip = c.clip;
-    r.kind = c.kind;
-    r.feasible = c.feasible;
-    r.start_s = c.start_s;
+    EvalRow r = row_of(c);
     auto s1 = c.input_error ? Result<Stage1Result>(*c.input_error)
                             : run_stage1(gate.robot(), c.motion, gate.config().stage1);
     if (s1) {
