@@ -40,6 +40,7 @@ Core::Core(ServerDeps d)
   add_log_routes(router, route_ctx);
   add_ledger_routes(router, route_ctx);
   add_ops_routes(router, route_ctx);
+  add_cosign_routes(router, route_ctx);
 }
 
 Exchanged exchange(Core& core, std::string_view raw) {
