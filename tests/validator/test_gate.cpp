@@ -93,6 +93,13 @@ TEST(GateConfig, DefaultFileParsesAndUnknownFieldsFail) {
   EXPECT_EQ(s1->stage1.max_root_speed_m_s, 4.5);
 }
 
+// One source of truth: the structs' defaults are the shipped config's values, so a caller that builds a
+// GateConfig in code (tests, the library's users) gets the gate that config/gate.json describes.
+TEST(GateConfig, StructDefaultsAgreeWithTheShippedFile) {
+  EXPECT_EQ(to_json(GateConfig{}), to_json(default_config()))
+      << nlohmann::json::diff(to_json(GateConfig{}), to_json(default_config())).dump(1);
+}
+
 TEST(ValidatorId, ChangesWithEveryPart) {
   const Gate& gate = default_gate();
   const ValidatorIdParts base = gate.validator_id();
@@ -109,6 +116,8 @@ TEST(ValidatorId, ChangesWithEveryPart) {
   for (double Stage1Config::*field :
        {&Stage1Config::joint_limit_tolerance_rad, &Stage1Config::contact_flag_max_height_m,
         &Stage1Config::static_contact_margin_s, &Stage1Config::body_support_height_m,
+        &Stage1Config::static_contact_height_on_m, &Stage1Config::static_contact_height_off_m,
+        &Stage1Config::skate_median_half_s,
         &Stage1Config::smoothing_cutoff_hz, &Stage1Config::min_violation_s,
         &Stage1Config::max_root_jump_m, &Stage1Config::residual_window_s}) {
     c = default_config();

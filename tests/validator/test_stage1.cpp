@@ -183,15 +183,18 @@ TEST_F(Stage1, SmallLimitExcessWithinToleranceIsAccepted) {
 }
 
 TEST_F(Stage1, UpsideDownRoot) {
+  // The rule is off by default (180°: a real LAFAN1 roll holds 171°); set, it fires.
+  Stage1Config c;
+  c.max_root_tilt_deg = 120;
   const Motion m = standing(1.0, [](MotionFrame& f, double) { f.root_quat_wxyz = {0, 1, 0, 0}; f.root_pos[2] = 1.0; });
-  const Stage1Result r = run(m);
+  const Stage1Result r = run(m, c);
   EXPECT_TRUE(has(r, "upside_down", 0)) << all(r);
   // Lying on the back (90°) is not upside down.
   const Motion lying = standing(1.0, [](MotionFrame& f, double) {
     f.root_quat_wxyz = {std::sqrt(0.5), 0, std::sqrt(0.5), 0};
     f.root_pos[2] = 0.9;
   });
-  EXPECT_FALSE(has(run(lying), "upside_down"));
+  EXPECT_FALSE(has(run(lying, c), "upside_down"));
 }
 
 TEST_F(Stage1, GroundPenetration) {
@@ -262,6 +265,21 @@ TEST_F(Stage1, SlidingWithPlantedFeetSkates) {
   const Stage1Result r = run(m);
   EXPECT_TRUE(r.kinematic_ok) << all(r);
   EXPECT_GT(r.foot_skate_cm_s, 60.0);
+}
+
+TEST_F(Stage1, SkateReadsTheStanceCoreNotAFewFastFrames) {
+  // Planted feet (no flags: contact inferred) with a 10 cm shuffle over 3 frames at t = 1 s and a
+  // one-frame 1 cm capture jitter at t = 2 s: a plain mean over the static frames reads ~3.6 cm/s, the
+  // stance core (the median over ±skate_median_half_s within the contact) ignores them.
+  const Motion m = standing(3.0, [](MotionFrame& f, double t) {
+    const int i = static_cast<int>(std::lround(t * 30));
+    f.root_pos[0] += i < 30 ? 0.0 : std::min(3, i - 29) * 0.1 / 3;
+    if (i == 60) f.root_pos[1] += 0.01;
+  });
+  EXPECT_LT(run(m).foot_skate_cm_s, 0.5);
+  Stage1Config plain;
+  plain.skate_median_half_s = 0;  // a window of one frame: the plain mean
+  EXPECT_GT(run(m, plain).foot_skate_cm_s, 2.0);
 }
 
 TEST_F(Stage1, ResampledDynamicsAgreeOnStanding) {

@@ -28,7 +28,10 @@ std::optional<Error> read_stage1(const nlohmann::json& j, Stage1Config& c) {
   f.number("contact_speed_on_m_s", c.contact_speed_on_m_s, 0, 100);
   f.number("contact_speed_off_m_s", c.contact_speed_off_m_s, 0, 100);
   f.number("contact_flag_max_height_m", c.contact_flag_max_height_m, 0, 1);
+  f.number("static_contact_height_on_m", c.static_contact_height_on_m, 0, 1);
+  f.number("static_contact_height_off_m", c.static_contact_height_off_m, 0, 1);
   f.number("static_contact_margin_s", c.static_contact_margin_s, 0, 10);
+  f.number("skate_median_half_s", c.skate_median_half_s, 0, 10);
   f.number("body_support_height_m", c.body_support_height_m, 0, 1);
   f.number("residual_window_s", c.residual_window_s, 0.01, 100);
   f.number("friction", c.dynamics.friction, 0, 10);
@@ -64,7 +67,10 @@ nlohmann::json to_json(const Stage1Config& c) {
           {"contact_speed_on_m_s", c.contact_speed_on_m_s},
           {"contact_speed_off_m_s", c.contact_speed_off_m_s},
           {"contact_flag_max_height_m", c.contact_flag_max_height_m},
+          {"static_contact_height_on_m", c.static_contact_height_on_m},
+          {"static_contact_height_off_m", c.static_contact_height_off_m},
           {"static_contact_margin_s", c.static_contact_margin_s},
+          {"skate_median_half_s", c.skate_median_half_s},
           {"body_support_height_m", c.body_support_height_m},
           {"residual_window_s", c.residual_window_s},
           {"friction", c.dynamics.friction},

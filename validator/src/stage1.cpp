@@ -150,7 +150,8 @@ Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const 
     r.kinematic_ok = r.violations.empty();
     const auto groups = stage1::group_motion(kin, *contacts, motion.fps);
     r.contacts_from_flags = motion.has_contacts();
-    r.foot_skate_cm_s = stage1::foot_skate_cm_s(groups, stage1::static_contacts(motion, groups, config));
+    r.foot_skate_cm_s = stage1::foot_skate_cm_s(groups, stage1::static_contacts(motion, groups, config),
+                                                static_cast<int>(std::lround(config.skate_median_half_s * motion.fps)));
     // The dynamics read the fit too: the forces of the motion, not of its capture noise.
     auto samples = id_samples(config.smoothing_cutoff_hz > 0 ? fit.smoothed : motion, *layout, m, config.id_rate_hz);
     if (!samples) return samples.error();

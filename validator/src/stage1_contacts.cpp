@@ -1,4 +1,5 @@
 // Stage 1 contacts: the flags, or inferred from sole height and speed with hysteresis; foot skate φ.
+#include <algorithm>
 #include <cmath>
 
 #include "stage1_internal.h"
@@ -90,23 +91,55 @@ GroupFlags dynamic_contacts(const Motion& motion, const GroupMotion& g, const St
 
 GroupFlags static_contacts(const Motion& motion, const GroupMotion& g, const Stage1Config& c) {
   if (motion.has_contacts()) return from_flags(motion);
-  return erode(hysteresis(g, c.contact_height_on_m, c.contact_height_off_m, INFINITY, INFINITY),
+  return erode(hysteresis(g, c.static_contact_height_on_m, c.static_contact_height_off_m, INFINITY, INFINITY),
                static_cast<int>(std::lround(c.static_contact_margin_s * motion.fps)));
 }
 
-double foot_skate_cm_s(const GroupMotion& g, const GroupFlags& in_contact) {
+namespace {
+
+// The foot's speed in frame i: its heel and toe groups' speeds weighted by their point counts.
+double foot_speed(const GroupMotion& g, std::size_t i, std::size_t heel) {
+  const std::size_t toe = heel + 1;
+  const double np = g.points[i][heel] + g.points[i][toe];
+  return np > 0 ? (g.speed[i][heel] * g.points[i][heel] + g.speed[i][toe] * g.points[i][toe]) / np : 0.0;
+}
+
+// Sum over frames [lo, hi] (one static contact of one foot) of the median foot speed over ±half frames
+// clipped to the contact.
+double contact_core_sum(const GroupMotion& g, std::size_t heel, std::size_t lo, std::size_t hi, std::size_t half) {
   double sum = 0;
-  long n = 0;
-  for (std::size_t i = 0; i < in_contact.size(); ++i)
-    for (std::size_t heel : {std::size_t{kLeftHeel}, std::size_t{kRightHeel}}) {
-      const std::size_t toe = heel + 1;
-      if (!in_contact[i][heel] || !in_contact[i][toe]) continue;
-      const double np = g.points[i][heel] + g.points[i][toe];
-      if (np <= 0) continue;
-      sum += (g.speed[i][heel] * g.points[i][heel] + g.speed[i][toe] * g.points[i][toe]) / np;
-      ++n;
+  std::vector<double> v;
+  for (std::size_t k = lo; k <= hi; ++k) {
+    v.clear();
+    for (std::size_t j = k > lo + half ? k - half : lo; j <= std::min(hi, k + half); ++j) v.push_back(foot_speed(g, j, heel));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    sum += v[v.size() / 2];
+  }
+  return sum;
+}
+
+}  // namespace
+
+double foot_skate_cm_s(const GroupMotion& g, const GroupFlags& in_contact, int median_half_frames) {
+  const auto half = static_cast<std::size_t>(std::max(0, median_half_frames));
+  const std::size_t n = in_contact.size();
+  double sum = 0;
+  std::size_t frames = 0;
+  for (std::size_t heel : {std::size_t{kLeftHeel}, std::size_t{kRightHeel}}) {
+    auto planted = [&](std::size_t i) { return in_contact[i][heel] && in_contact[i][heel + 1]; };
+    for (std::size_t i = 0; i < n;) {
+      if (!planted(i)) {
+        ++i;
+        continue;
+      }
+      std::size_t end = i;  // the contact is [i, end]
+      while (end + 1 < n && planted(end + 1)) ++end;
+      sum += contact_core_sum(g, heel, i, end, half);
+      frames += end - i + 1;
+      i = end + 1;
     }
-  return n > 0 ? 100.0 * sum / static_cast<double>(n) : 0.0;
+  }
+  return frames > 0 ? 100.0 * sum / static_cast<double>(frames) : 0.0;
 }
 
 }  // namespace han::validator::stage1

@@ -87,10 +87,11 @@ GroupMotion group_motion(const FrameKinematics& k, const ContactLayout& contacts
 /// Contacts for the dynamics: the flags (while the group is low), or inferred from height and speed with
 /// hysteresis.
 GroupFlags dynamic_contacts(const Motion& motion, const GroupMotion& g, const Stage1Config& c);
-/// Static contact for φ: the flags, or height alone with hysteresis.
+/// Static contact for φ: the flags, or height alone (φ's own, stricter thresholds) with hysteresis, eroded.
 GroupFlags static_contacts(const Motion& motion, const GroupMotion& g, const Stage1Config& c);
-/// φ in cm/s: mean foot speed (its points' mean horizontal speed) over the (foot, frame) pairs where both
-/// groups of the foot are in static contact; 0 when there are none.
-double foot_skate_cm_s(const GroupMotion& g, const GroupFlags& in_contact);
+/// φ in cm/s: the mean over the (foot, frame) pairs where both groups of the foot are in static contact of
+/// the foot's stance-core speed — the median of its speed (its points' mean horizontal speed) over
+/// ±median_half_frames within the same contact; 0 when there are none.
+double foot_skate_cm_s(const GroupMotion& g, const GroupFlags& in_contact, int median_half_frames);
 
 }  // namespace han::validator::stage1

@@ -18,7 +18,7 @@ struct BandConfig {
   double reject_max_residual_mean_g = 0.25;  ///< stage-1 residual mean above this: reject
   /// Stage-1 residual windowed peak (max over windows of stage1.residual_window_s of the mean) above
   /// this: reject. Windowed, so that a frame where a hovering real foot loses its contact does not count.
-  double reject_max_residual_window_g = 0.5;
+  double reject_max_residual_window_g = 0.8;
   double reduced_max_tracked_s = 2.0;    ///< failed with d below this: reduced, otherwise low
   double b_max_mpjpe_mm = 80, b_max_skate_cm_s = 8;
   double a_max_mpjpe_mm = 50, a_max_skate_cm_s = 5;

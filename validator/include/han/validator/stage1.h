@@ -33,26 +33,33 @@ struct Stage1Config {
   double max_root_speed_m_s = 8.0;           ///< above a retargeted sprint; a 0.5 m one-frame jump at 30 fps is 15
   double max_root_acc_m_s2 = 80.0;           ///< ~8 g (jump landings stay below ~5 g); that teleport is 450 m/s²
   double max_root_angular_speed_rad_s = 25.0;
-  double max_root_jump_m = 0.1;              ///< raw root position this far from the fit: a discontinuity
-  double floor_penetration_tolerance_m = 0.05;  ///< retargeted feet dip 1–4 cm (SPEC §5.1)
-  double max_root_tilt_deg = 120.0;          ///< root z-axis further than this from world up: upside-down
-                                             ///< (lying on the floor, 90°, stays allowed)
+  double max_root_jump_m = 0.04;             ///< raw root position this far from the fit: a discontinuity
+  double floor_penetration_tolerance_m = 0.12;  ///< retargeted feet dip 1–9 cm (SPEC §5.1)
+  double max_root_tilt_deg = 180.0;          ///< root z-axis further than this from world up: upside-down
+                                             ///< (180: off; a real roll holds 171°, docs/validator.md)
   // Contacts inferred when the motion has no flags: a group (heel/toe of a foot) is in contact when its
   // lowest sole is below contact_height_on_m and its horizontal speed below contact_speed_on_m_s; it
   // leaves contact above contact_height_off_m or contact_speed_off_m_s (hysteresis).
-  double contact_height_on_m = 0.035;
-  double contact_height_off_m = 0.05;
+  double contact_height_on_m = 0.05;
+  double contact_height_off_m = 0.07;
   double contact_speed_on_m_s = 0.8;
   double contact_speed_off_m_s = 1.2;
   /// A flagged group counts for the dynamics only while its lowest sole is below this: flags that claim
   /// contact for a foot in the air (a floating fake keeps its flags) do not hold the robot up.
   double contact_flag_max_height_m = 0.06;
-  // Foot skate φ: a foot is in static contact in a frame when both its heel and toe groups are — by the
-  // flags, or by height alone (same hysteresis, speed ignored: a planted foot that slides must count),
-  // and, without flags, low through ±static_contact_margin_s around the frame (an erosion of the
-  // low-height mask): the frames where a swing foot skims the floor just after lift-off or before
-  // touch-down drop out, a foot that slides along the floor for longer does not.
-  double static_contact_margin_s = 0.1;
+  // Foot skate φ (SPEC §5.1: the mean horizontal foot speed over the reference's static-contact frames).
+  // Its contact is its own, stricter than the dynamics': a foot is in static contact in a frame when both
+  // its heel and toe groups are — by the flags, or by height alone (static_contact_height_on_m/off_m,
+  // hysteresis; speed is ignored so that a planted foot that slides still counts), and, without flags,
+  // low through ±static_contact_margin_s around the frame (an erosion: a swing foot skimming the floor
+  // just after lift-off or before touch-down drops out). The speed a static frame contributes is the
+  // median of the foot's speed over ±skate_median_half_s within the same contact (the stance core): the
+  // few toe-off and landing frames at a contact's ends and single-frame capture jitter do not raise it, a
+  // foot that slides for longer than that half-window does.
+  double static_contact_height_on_m = 0.03;
+  double static_contact_height_off_m = 0.045;
+  double static_contact_margin_s = 0.05;
+  double skate_median_half_s = 0.25;
   /// Bodies other than the feet may support the robot where a collision geom's lowest point is below
   /// this (kneeling, sitting, lying, hands on the floor: fall-and-get-up references). ≤ 0 disables.
   double body_support_height_m = 0.03;

@@ -33,10 +33,10 @@ struct TrackerConfig {
   double residual_feedforward_gain = 1.0;
   /// Balance layer: this fraction of the assist's PD wrench is also produced through the legs (joint
   /// torques −Jᵀ·w at the feet touching the floor), not by a force on the base. 0 = off.
-  double balance_gain = 0;
+  double balance_gain = 2;
   /// The assist's targets (reference CoM, its velocity, ω̄, residual wrench) are averaged over ± this
   /// many seconds: single-frame capture jitter in them would otherwise drive the assist. 0 = none.
-  double reference_smoothing_s = 0;
+  double reference_smoothing_s = 0.05;
   /// No PD assist while the CoM is within this distance of the reference's (and the root within
   /// assist_deadband_rad of its orientation); beyond, the error minus the band drives the PD. 0 = none.
   double assist_deadband_m = 0;
