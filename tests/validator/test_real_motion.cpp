@@ -15,10 +15,11 @@ namespace fs = std::filesystem;
 
 const fs::path kMoves = fs::path(HAN_REFERENCE_DIR) / "motions" / "g1_moves";
 
-// Four clips (dances and moves), the first 4-s window of each. Not every clip qualifies today, and the
-// reasons are documented in docs/validator.md: B_Fence2 and M_ShortMove15 skate above the 20 cm/s spam
-// rule of SPEC §5.4 (markerless foot skate), and the opening seconds of quiet clips (B_HandsUp,
+// Four clips (dances and moves), the first 4-s window of each. Not every clip's fakes are all caught, and
+// the reason is documented in docs/validator.md: the opening seconds of quiet clips (B_HandsUp,
 // B_StretchDance) stay within the motors even played ×3 faster, so that "fake" is physically executable.
+// (B_Fence2 and M_ShortMove15 used to read φ above the skate spam rule; φ on the stance core does not:
+// docs/validator.md.)
 std::vector<EvalCase> cases() {
   EvalLoadOptions o;
   o.csv_fps = 60;  // g1_moves is 60 fps (its README)

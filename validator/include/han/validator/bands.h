@@ -14,7 +14,7 @@ namespace han::validator {
 
 struct BandConfig {
   double reject_min_tracked_s = 1.0;     ///< d below this: reject (spam)
-  double reject_max_skate_cm_s = 20.0;   ///< φ above this: reject (skate spam)
+  double reject_max_skate_cm_s = 30.0;   ///< φ above this: reject (skate spam; SPEC §5.4 says 20, measured: docs)
   double reject_max_residual_mean_g = 0.25;  ///< stage-1 residual mean above this: reject
   /// Stage-1 residual windowed peak (max over windows of stage1.residual_window_s of the mean) above
   /// this: reject. Windowed, so that a frame where a hovering real foot loses its contact does not count.

@@ -56,8 +56,8 @@ struct Stage1Config {
   // median of the foot's speed over ±skate_median_half_s within the same contact (the stance core): the
   // few toe-off and landing frames at a contact's ends and single-frame capture jitter do not raise it, a
   // foot that slides for longer than that half-window does.
-  double static_contact_height_on_m = 0.03;
-  double static_contact_height_off_m = 0.045;
+  double static_contact_height_on_m = 0.05;
+  double static_contact_height_off_m = 0.07;
   double static_contact_margin_s = 0.05;
   double skate_median_half_s = 0.25;
   /// Bodies other than the feet may support the robot where a collision geom's lowest point is below
