@@ -3,7 +3,7 @@ file(GLOB HAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_
 foreach(src ${HAN_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE han::eip712 han::validator han::registry benchmark::benchmark
+  target_link_libraries(${name} PRIVATE han::eip712 han::validator han::registry han::gateway benchmark::benchmark
                                         PkgConfig::SECP256K1)
   target_compile_definitions(${name} PRIVATE HAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
@@ -11,3 +11,6 @@ endforeach()
 # bench_gateway drives the real HTTP server (g-http): the gateway libraries and the test HTTP client.
 target_link_libraries(bench_gateway PRIVATE han::gateway han::gateway_http Boost::headers)
 target_include_directories(bench_gateway PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+
+# bench_validator runs the zoo's motions and `hanctl eval`'s runner.
+target_link_libraries(bench_validator PRIVATE han::validator_zoo han::validator_eval)
