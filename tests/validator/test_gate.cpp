@@ -44,7 +44,7 @@ TEST(Bands, RejectRules) {
   BandInput in;
   in.survived = true;
   in.tracked_s = 10;
-  in.foot_skate_cm_s = 21;
+  in.foot_skate_cm_s = c.reject_max_skate_cm_s + 1;  // skate spam
   EXPECT_EQ(assign_band(in, c).band, 0);
   in.foot_skate_cm_s = 0;
   in.kinematic_violations = {Reason{"joint_limit", 3.2, 2.9, "left_knee_joint (frame 3)"}};
