@@ -7,6 +7,7 @@ PACKAGES=(cmake g++ make pkg-config libsecp256k1-dev libssl-dev libboost-dev nlo
           libeigen3-dev libsqlite3-dev sqlite3 libcrypto++-dev libcli11-dev libspdlog-dev libgtest-dev
           libbenchmark-dev libtomlplusplus-dev libhnswlib-dev)
 PACKAGES+=(prometheus-cpp-dev)  # the HTTP server's /metrics (Boost.Beast itself is in libboost-dev)
+PACKAGES+=(libpqxx-dev postgresql)  # the registry's PostgreSQL backend and the server its tests start
 missing=()
 for p in "${PACKAGES[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then missing+=(nodejs npm); fi

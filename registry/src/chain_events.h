@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "sqlite.h"
+#include "db.h"
 
 namespace han::registry::chain_events {
 

@@ -6,7 +6,7 @@
 
 #include "han/eip712/secp256k1.h"
 #include "han/eip712/uint256.h"
-#include "sqlite.h"
+#include "db.h"
 
 namespace han::registry {
 

@@ -39,7 +39,8 @@ CapacityState capacity(sql::Db& db, const LedgerConfig& cfg, const Address& cont
 
 namespace {
 void ensure_row(sql::Db& db, const LedgerConfig& cfg, const Address& contributor, std::uint64_t epoch) {
-  db.q("INSERT OR IGNORE INTO epoch_capacity(contributor, epoch, base, credits, used) VALUES(?1, ?2, ?3, 0, 0)",
+  db.q("INSERT INTO epoch_capacity(contributor, epoch, base, credits, used) VALUES(?1, ?2, ?3, 0, 0) "
+       "ON CONFLICT DO NOTHING",
        contributor, epoch, cfg.base_capacity)
       .run();
 }
@@ -150,12 +151,11 @@ Result<PurchaseReceipt> Registry::purchase_credits(const CreditPurchase& p) {
     r.epoch = credits::epoch_of(cfg, p.at);
     r.routed = credits::route(p.han_amount, cfg.routing_bps);
 
-    db.q("INSERT INTO credit_purchases(event_id, buyer, han_amount, price, credits, epoch, purchased_at, burn_mode) "
-         "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
-         p.event_id, p.buyer, to_decimal(p.han_amount), to_decimal(cfg.credit_price_wei), r.credits, r.epoch, p.at,
-         burn_mode_name(cfg.burn_mode))
-        .run();
-    const std::int64_t id = db.last_rowid();
+    const std::int64_t id = sql::inserted_id(
+        db.q("INSERT INTO credit_purchases(event_id, buyer, han_amount, price, credits, epoch, purchased_at, burn_mode) "
+             "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8) RETURNING id",
+             p.event_id, p.buyer, to_decimal(p.han_amount), to_decimal(cfg.credit_price_wei), r.credits, r.epoch, p.at,
+             burn_mode_name(cfg.burn_mode)));
     for (std::size_t i = 0; i < kPoolCount; ++i) {
       db.q("INSERT INTO pool_routing(purchase_id, pool, bps, amount) VALUES(?1, ?2, ?3, ?4)", id,
            pool_name(static_cast<Pool>(i)), cfg.routing_bps[i], to_decimal(r.routed[i]))
@@ -166,7 +166,7 @@ Result<PurchaseReceipt> Registry::purchase_credits(const CreditPurchase& p) {
       return s.error();
     }
     db.q("INSERT INTO epoch_capacity(contributor, epoch, base, credits, used) VALUES(?1, ?2, ?3, ?4, 0) "
-         "ON CONFLICT(contributor, epoch) DO UPDATE SET credits = credits + ?4",
+         "ON CONFLICT(contributor, epoch) DO UPDATE SET credits = epoch_capacity.credits + ?4",
          p.buyer, r.epoch, cfg.base_capacity, r.credits)
         .run();
     return r;

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "han/registry/records.h"
-#include "sqlite.h"
+#include "db.h"
 
 namespace han::registry::eligibility {
 

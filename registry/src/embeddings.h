@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "han/registry/records.h"
-#include "sqlite.h"
+#include "db.h"
 
 namespace han::registry::embeddings {
 

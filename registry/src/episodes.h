@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "han/registry/records.h"
-#include "sqlite.h"
+#include "db.h"
 
 namespace han::registry::episodes {
 

@@ -17,7 +17,10 @@ void Findings::fail(const std::string& check, const std::string& what) {
   }
 }
 
-void check_sqlite(sql::Db& db, Findings& f) {
+// SQLite's own structure checks. PostgreSQL keeps its pages and constraints (foreign keys always on)
+// itself: nothing there for a reader to re-check beyond the registry's own invariants below.
+void check_storage(sql::Db& db, Findings& f) {
+  if (db.backend() != sql::Backend::sqlite) return;
   auto& ic = db.q("PRAGMA integrity_check");
   while (ic.step()) {
     if (ic.text(0) != "ok") f.fail("integrity_check", ic.text(0));
@@ -35,13 +38,13 @@ Result<IntegrityReport> check_integrity(const std::string& path, const std::vect
   const eip712::Domain domain = (*reg)->config().domain;
   reg->reset();
 
-  auto db = sql::Db::open(path, {true, true, 5000});
+  auto db = sql::open_db(path, {true, true, 5000});
   if (!db) return db.error();
   IntegrityReport report;
   integrity::Findings findings(report);
   try {
     sql::Transaction snapshot(**db, false);
-    integrity::check_sqlite(**db, findings);
+    integrity::check_storage(**db, findings);
     const auto roots = integrity::check_log(**db, findings, report.log_size);
     integrity::check_checkpoints(**db, domain, roots, findings);
     integrity::check_attestations(**db, domain, findings);
@@ -51,7 +54,7 @@ Result<IntegrityReport> check_integrity(const std::string& path, const std::vect
     snapshot.commit();
   } catch (const sql::DbFailure& failure) {
     if (failure.error.code == "db_busy") return failure.error;
-    report.failures.push_back("sqlite: " + failure.error.code + ": " + failure.error.detail);
+    report.failures.push_back(std::string((*db)->backend() == sql::Backend::sqlite ? "sqlite: " : "postgres: ") + failure.error.code + ": " + failure.error.detail);
   }
   return report;
 }

@@ -6,7 +6,7 @@
 
 #include "han/eip712/oracle_types.h"
 #include "han/registry/integrity.h"
-#include "sqlite.h"
+#include "db.h"
 
 namespace han::registry::integrity {
 
@@ -21,7 +21,7 @@ class Findings {
   std::map<std::string, int> counts_;
 };
 
-void check_sqlite(sql::Db& db, Findings& f);
+void check_storage(sql::Db& db, Findings& f);
 /// Recomputes the tree from the leaves; returns the recomputed root at each checkpointed size.
 std::map<std::uint64_t, Bytes32> check_log(sql::Db& db, Findings& f, std::uint64_t& size);
 void check_checkpoints(sql::Db& db, const eip712::Domain& domain, const std::map<std::uint64_t, Bytes32>& roots,

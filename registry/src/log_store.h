@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "han/registry/merkle.h"
-#include "sqlite.h"
+#include "db.h"
 
 namespace han::registry::log_store {
 

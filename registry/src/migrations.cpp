@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "postgres.h"
+
 namespace han::registry {
 
 namespace {
@@ -134,12 +136,18 @@ CREATE TABLE chain_cursors(name TEXT PRIMARY KEY, next_block INTEGER NOT NULL) W
 
 constexpr const char* kMigrations[] = {kV1, kV2, kV3Chain};
 
-int user_version(sql::Db& db) {
-  auto& st = db.q("PRAGMA user_version");
-  st.step();
-  const int v = static_cast<int>(st.i64(0));
-  st.reset();
-  return v;
+// One schema text for both backends: PostgreSQL gets it with its type names (pg_ddl).
+void apply(sql::Db& db, const char* ddl) {
+  if (db.backend() == sql::Backend::postgres) {
+    db.exec(sql::pg_ddl(ddl).c_str());
+  } else {
+    db.exec(ddl);
+  }
+}
+
+Error too_new(int current) {
+  return make_error("schema_too_new", "database schema " + std::to_string(current) + " is newer than " +
+                                          std::to_string(kSchemaVersion) + ": use the release that wrote it");
 }
 
 }  // namespace
@@ -148,15 +156,12 @@ Status migrate(sql::Db& db) {
   static_assert(std::size(kMigrations) == kSchemaVersion);
   try {
     for (int target = 1; target <= kSchemaVersion; ++target) {
-      sql::Transaction txn(db, true);
-      const int current = user_version(db);
-      if (current > kSchemaVersion) {
-        return make_error("schema_too_new", "database schema " + std::to_string(current) + " is newer than " +
-                                                std::to_string(kSchemaVersion));
-      }
+      sql::Transaction txn(db, true);  // excludes every other instance migrating at the same time
+      const int current = db.schema_version();
+      if (current > kSchemaVersion) return too_new(current);
       if (current >= target) continue;  // another process migrated first
-      db.exec(kMigrations[target - 1]);
-      db.exec(("PRAGMA user_version = " + std::to_string(target)).c_str());
+      apply(db, kMigrations[target - 1]);
+      db.set_schema_version(target);
       txn.commit();
     }
   } catch (const sql::DbFailure& failure) {
@@ -167,10 +172,8 @@ Status migrate(sql::Db& db) {
 
 Status check_schema_version(sql::Db& db) {
   try {
-    const int current = user_version(db);
-    if (current > kSchemaVersion)
-      return make_error("schema_too_new", "database schema " + std::to_string(current) + " is newer than " +
-                                              std::to_string(kSchemaVersion) + ": use the release that wrote it");
+    const int current = db.schema_version();
+    if (current > kSchemaVersion) return too_new(current);
     if (current < kSchemaVersion)
       return make_error("not_a_registry", "database schema " + std::to_string(current) + " is not a registry's " +
                                               std::to_string(kSchemaVersion));

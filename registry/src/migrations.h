@@ -1,7 +1,8 @@
-// Internal: versioned schema migrations (PRAGMA user_version), each applied in its own transaction.
+// Internal: versioned schema migrations (SQLite: PRAGMA user_version; PostgreSQL: the registry_schema
+// table), each applied in its own write transaction. One schema text serves both backends.
 #pragma once
 
-#include "sqlite.h"
+#include "db.h"
 
 namespace han::registry {
 

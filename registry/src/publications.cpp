@@ -70,7 +70,8 @@ Status Registry::begin_publication(const Publication& p) {
         .run();
     insert_attempt(db, p.tree_size, p.attempts.front());
     db.q("INSERT INTO sender_nonces(sender, next_nonce) VALUES(?1, ?2) "
-         "ON CONFLICT(sender) DO UPDATE SET next_nonce = max(next_nonce, ?2)",
+         "ON CONFLICT(sender) DO UPDATE SET next_nonce = "
+         "CASE WHEN sender_nonces.next_nonce > ?2 THEN sender_nonces.next_nonce ELSE ?2 END",
          p.sender, p.nonce + 1)
         .run();
     return ok_status();

@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "han/registry/registry.h"
-#include "sqlite.h"
+#include "db.h"
 
 namespace han::registry {
 
 struct Registry::Impl {
-  std::string path;
+  std::string path;  // a SQLite file or a PostgreSQL URI
   RegistryConfig config;
   OpenOptions options;
   std::unique_ptr<sql::Db> writer;  // null when opened read-only

@@ -23,12 +23,12 @@ void check_bind(int rc, sqlite3* db) {
 }
 }  // namespace
 
-void Stmt::reset() {
+void SqliteStmt::reset() {
   sqlite3_reset(st_);
   sqlite3_clear_bindings(st_);
 }
 
-bool Stmt::step() {
+bool SqliteStmt::step() {
   const int rc = sqlite3_step(st_);
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
@@ -38,40 +38,28 @@ bool Stmt::step() {
   throw DbFailure{std::move(e)};
 }
 
-void Stmt::bind(int i, std::int64_t v) { check_bind(sqlite3_bind_int64(st_, i, v), db_); }
-void Stmt::bind(int i, double v) { check_bind(sqlite3_bind_double(st_, i, v), db_); }
-void Stmt::bind(int i, std::string_view v) {
+void SqliteStmt::bind(int i, std::int64_t v) { check_bind(sqlite3_bind_int64(st_, i, v), db_); }
+void SqliteStmt::bind(int i, double v) { check_bind(sqlite3_bind_double(st_, i, v), db_); }
+void SqliteStmt::bind(int i, std::string_view v) {
   check_bind(sqlite3_bind_text64(st_, i, v.data(), v.size(), SQLITE_TRANSIENT, SQLITE_UTF8), db_);
 }
-void Stmt::bind(int i, ByteView v) {
+void SqliteStmt::bind(int i, ByteView v) {
   // A zero-length blob must still be a blob, not NULL: pass a non-null pointer.
   static const std::uint8_t kEmpty = 0;
   check_bind(sqlite3_bind_blob64(st_, i, v.empty() ? &kEmpty : v.data(), v.size(), SQLITE_TRANSIENT), db_);
 }
-void Stmt::bind(int i, std::nullopt_t) { check_bind(sqlite3_bind_null(st_, i), db_); }
+void SqliteStmt::bind(int i, std::nullopt_t) { check_bind(sqlite3_bind_null(st_, i), db_); }
 
-std::string Stmt::text(int col) const {
+std::string SqliteStmt::text(int col) const {
   const auto* p = sqlite3_column_text(st_, col);
   const int n = sqlite3_column_bytes(st_, col);
   return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(n)) : std::string();
 }
 
-Bytes Stmt::blob(int col) const {
+Bytes SqliteStmt::blob(int col) const {
   const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(st_, col));
   const int n = sqlite3_column_bytes(st_, col);
   return p ? Bytes(p, p + n) : Bytes();
-}
-
-Bytes32 Stmt::b32(int col) const {
-  const Bytes b = blob(col);
-  if (b.size() != 32) throw DbFailure{make_error("db_corrupt", "stored hash is not 32 bytes")};
-  return Bytes32::from_span(b);
-}
-
-Address Stmt::addr(int col) const {
-  const Bytes b = blob(col);
-  if (b.size() != 20) throw DbFailure{make_error("db_corrupt", "stored address is not 20 bytes")};
-  return Address::from_span(b);
 }
 
 namespace {
@@ -124,7 +112,7 @@ Result<sqlite3*> open_read_only_raw(const std::string& path) {
 
 }  // namespace
 
-Result<std::unique_ptr<Db>> Db::open(const std::string& path, const Options& options) {
+Result<std::unique_ptr<SqliteDb>> SqliteDb::open(const std::string& path, const Options& options) {
   auto opened = options.read_only ? open_read_only_raw(path)
                                   : open_raw(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX);
   if (!opened) {
@@ -133,7 +121,7 @@ Result<std::unique_ptr<Db>> Db::open(const std::string& path, const Options& opt
     return e;
   }
   sqlite3* raw = *opened;
-  std::unique_ptr<Db> db(new Db(raw));
+  std::unique_ptr<SqliteDb> db(new SqliteDb(raw));
   sqlite3_extended_result_codes(raw, 1);
   sqlite3_busy_timeout(raw, options.busy_timeout_ms);
   try {
@@ -148,50 +136,57 @@ Result<std::unique_ptr<Db>> Db::open(const std::string& path, const Options& opt
   return db;
 }
 
-Db::~Db() {
+SqliteDb::~SqliteDb() {
   cache_.clear();  // statements must be finalised before the connection closes
   sqlite3_close(db_);
 }
 
-void Db::exec(const char* sql) {
+void SqliteDb::exec(const char* sql) {
   char* msg = nullptr;
   const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &msg);
   sqlite3_free(msg);
   if (rc != SQLITE_OK) fail(rc, sql, db_);
 }
 
-Stmt& Db::prepare(const char* sql) {
+Stmt& SqliteDb::prepare(const char* sql) {
   auto it = cache_.find(sql);
   if (it == cache_.end()) {
     sqlite3_stmt* st = nullptr;
     const int rc = sqlite3_prepare_v3(db_, sql, -1, SQLITE_PREPARE_PERSISTENT, &st, nullptr);
     if (rc != SQLITE_OK) fail(rc, sql, db_);
-    it = cache_.emplace(sql, std::make_unique<Stmt>(db_, st)).first;
+    it = cache_.emplace(sql, std::make_unique<SqliteStmt>(db_, st)).first;
   }
   it->second->reset();
   return *it->second;
 }
 
-void Db::reset_all() {
+void SqliteDb::reset_all() {
   for (auto& [sql, st] : cache_) st->reset();
 }
 
-Transaction::Transaction(Db& db, bool write) : db_(db) {
-  db_.exec(write ? "BEGIN IMMEDIATE" : "BEGIN DEFERRED");
-  open_ = true;
+void SqliteDb::begin(bool write) { exec(write ? "BEGIN IMMEDIATE" : "BEGIN DEFERRED"); }
+
+void SqliteDb::commit() {
+  reset_all();
+  exec("COMMIT");
 }
 
-Transaction::~Transaction() {
-  if (!open_) return;
-  db_.reset_all();
+void SqliteDb::rollback() noexcept {
+  reset_all();
   // A failed rollback leaves nothing to do: SQLite rolls back on close or next open.
-  sqlite3_exec(db_.raw(), "ROLLBACK", nullptr, nullptr, nullptr);
+  sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
 }
 
-void Transaction::commit() {
-  db_.reset_all();
-  db_.exec("COMMIT");
-  open_ = false;
+int SqliteDb::schema_version() {
+  auto& st = q("PRAGMA user_version");
+  st.step();
+  const int v = static_cast<int>(st.i64(0));
+  st.reset();
+  return v;
+}
+
+void SqliteDb::set_schema_version(int version) {
+  exec(("PRAGMA user_version = " + std::to_string(version)).c_str());
 }
 
 }  // namespace han::registry::sql
