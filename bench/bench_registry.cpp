@@ -1,9 +1,10 @@
 // Registry throughput: accepted-episode appends per second (durable, then bulk) and inclusion /
 // consistency proof times at N leaves (default 1 000 000).
 //
-//   bench_registry [N] [--db PATH] [--keep]
+//   bench_registry [N] [--db PATH|postgresql://URI] [--keep]
 //
-// The bulk phase opens the database with synchronous=OFF (the durable phase shows the fsync cost);
+// The bulk phase opens the database with synchronous=OFF (PostgreSQL: synchronous_commit=off; the
+// durable phase shows the fsync cost); a PostgreSQL database must start empty (a fresh createdb);
 // one oracle signature is reused because signing speed is measured by the eip712 benchmarks, not here.
 #include <chrono>
 #include <cstdio>
@@ -81,14 +82,26 @@ int main(int argc, char** argv) {
       n = std::stoull(a);
     }
   }
-  for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
+  const bool postgres = path.starts_with("postgresql://") || path.starts_with("postgres://");
+  if (!postgres) {
+    for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
+  }
   const auto oracle = PrivateKey::from_bytes(keccak256(std::string_view("bench oracle")).view()).value();
   const Signature sig = sign_digest(oracle, keccak256(std::string_view("any")));
   const Address who = oracle.address();
 
   const std::uint64_t durable_n = std::min<std::uint64_t>(500, n);
   {
-    auto reg = Registry::open(path, config(), {5000, true}).value();
+    auto opened = Registry::open(path, config(), {5000, true});
+    if (!opened) {
+      std::fprintf(stderr, "bench_registry: %s: %s\n", opened.error().code.c_str(), opened.error().detail.c_str());
+      return 1;
+    }
+    auto& reg = *opened;
+    if (reg->log_size().value() != 0) {
+      std::fprintf(stderr, "bench_registry: the database is not empty (use a fresh one)\n");
+      return 1;
+    }
     const auto t0 = Clock::now();
     if (!append_range(*reg, 0, durable_n, sig, who)) return 1;
     const double s = seconds_since(t0);
@@ -127,7 +140,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < kProofs; ++i) (void)reg->log_root(1 + rng() % n).value();
   std::printf("root at a random past size: %.1f us each\n", seconds_since(t1) / kProofs * 1e6);
   reg.reset();
-  if (!keep) {
+  if (!keep && !postgres) {
     for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
   }
   return 0;

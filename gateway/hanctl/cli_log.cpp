@@ -187,12 +187,12 @@ void register_log_commands(CLI::App& app) {
   log->require_subcommand(1);
 
   auto* root = log->add_subcommand("root", "Print the log root at the current or a past size");
-  root->add_option("--db", opts->db, "Registry database file")->required();
+  root->add_option("--db", opts->db, "Registry database file or postgresql:// URI")->required();
   root->add_option("--size", opts->size, "Tree size (default: current)");
   root->callback([opts] { print_root(*opts); });
 
   auto* prove_cmd = log->add_subcommand("prove", "Print an inclusion (--index) or consistency (--from/--to) proof");
-  prove_cmd->add_option("--db", opts->db, "Registry database file")->required();
+  prove_cmd->add_option("--db", opts->db, "Registry database file or postgresql:// URI")->required();
   auto* index = prove_cmd->add_option("--index", opts->index, "Leaf index (0-based)");
   prove_cmd->add_option("--size", opts->size, "Tree size for the inclusion proof (default: current)")->needs(index);
   auto* from = prove_cmd->add_option("--from", opts->from, "Old tree size")->excludes(index);
@@ -212,7 +212,7 @@ void register_log_commands(CLI::App& app) {
   auto* db = app.add_subcommand("db", "Registry database maintenance");
   db->require_subcommand(1);
   auto* check = db->add_subcommand("check", "Check a registry database's integrity (exit 1 on any failure)");
-  check->add_option("--db", opts->db, "Registry database file")->required();
+  check->add_option("--db", opts->db, "Registry database file or postgresql:// URI")->required();
   check->add_option("--acked", opts->acked_file, "File of acknowledged appends, lines 'INDEX 0xEPISODEHASH'");
   check->callback([opts] { db_check(*opts); });
 }

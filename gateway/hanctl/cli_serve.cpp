@@ -18,7 +18,7 @@ namespace {
 namespace gw = han::gateway;
 
 struct ServeOptions {
-  std::string data_dir, config, listen;
+  std::string data_dir, config, listen, db;
 };
 
 // The HTTP layer's view of the pipeline: every episode decision stays in the Pipeline.
@@ -48,7 +48,7 @@ void serve(const ServeOptions& o) {
   if (!config) throw ExitError{2, describe(config.error())};
   if (!o.listen.empty()) config->server.listen = o.listen;
   spdlog::set_pattern("%v");  // every line is one JSON object (http/json_log.h)
-  auto handle = gw::open_gateway(o.data_dir, *config);
+  auto handle = gw::open_gateway(o.data_dir, *config, o.db);
   if (!handle) throw ExitError{2, describe(handle.error())};
   for (const auto& note : handle->notes) std::cerr << "serve: " << note << "\n";
 
@@ -78,6 +78,8 @@ void register_serve_commands(CLI::App& app) {
   auto* s = app.add_subcommand("serve", "Run the HTTP gateway (SPEC §9) on a data folder");
   s->add_option("--data-dir", opts->data_dir, "Data folder (created on first run)")->required();
   s->add_option("--config", opts->config, "Gateway config (TOML; default config/gateway.toml)");
+  s->add_option("--db", opts->db,
+                 "Registry database: a postgresql:// URI shared by several instances (default: the SQLite file in DIR)");
   s->add_option("--listen", opts->listen, "HOST:PORT (default from config: 127.0.0.1:8740; port 0 = any free)");
   s->callback([opts] { serve(*opts); });
 }

@@ -66,7 +66,8 @@ GatewayPaths gateway_paths(const std::string& data_dir) {
           (dir / "oracle.password").string()};
 }
 
-Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config) {
+Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config,
+                                   const std::string& database) {
   if (auto c = check_gateway_config(config); !c) return c.error();
   GatewayHandle h;
   h.paths = gateway_paths(data_dir);
@@ -75,10 +76,12 @@ Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayCon
   if (!signer) return signer.error();
   h.signer = *signer;
   h.oracle_address = h.signer->addresses().front().checksummed();
-  const bool fresh_db = !fs::exists(h.paths.database);
+  if (!database.empty()) h.paths.database = database;
+  const bool fresh_db = database.empty() && !fs::exists(h.paths.database);
   auto reg = registry::Registry::open(h.paths.database, config.registry);
   if (!reg) return reg.error();
   h.registry = std::move(*reg);
+  if (auto pinned = h.registry->pin_oracle_signers(h.signer->addresses()); !pinned) return pinned.error();
   if (fresh_db) h.notes.push_back("created registry database " + h.paths.database);
   auto gate = validator::load_gate(config.robots_dir, config.robot, config.gate_config_path);
   if (!gate) return gate.error();

@@ -128,10 +128,21 @@ Registry::~Registry() = default;
 
 const RegistryConfig& Registry::config() const { return impl_->config; }
 
+Status Registry::pin_oracle_signers(const std::vector<Address>& signers) {
+  std::string joined;
+  for (const auto& a : signers) joined += (joined.empty() ? "" : ",") + a.checksummed();
+  return impl_->write([&](sql::Db& db) -> Status {
+    std::optional<Error> refused;
+    pin_values(db, {{"oracle.signers", joined}}, "oracle_key_mismatch", refused);
+    if (refused) return *refused;
+    return ok_status();
+  });
+}
+
 Result<std::unique_ptr<Registry>> Registry::open(const std::string& path, const RegistryConfig& config,
                                                  const OpenOptions& options) {
   if (auto v = validate(config.ledger); !v) return v.error();
-  auto db = sql::Db::open(path, db_options(options, false));
+  auto db = sql::open_db(path, db_options(options, false));
   if (!db) return db.error();
   if (auto m = migrate(**db); !m) return m.error();
   try {
@@ -148,7 +159,7 @@ Result<std::unique_ptr<Registry>> Registry::open(const std::string& path, const 
 }
 
 Result<std::unique_ptr<Registry>> Registry::open_read_only(const std::string& path, const OpenOptions& options) {
-  auto db = sql::Db::open(path, db_options(options, true));
+  auto db = sql::open_db(path, db_options(options, true));
   if (!db) return db.error();
   if (auto v = check_schema_version(**db); !v) return v.error();
   Result<eip712::Domain> domain = make_error("db_error", "unreachable");
@@ -183,7 +194,7 @@ Result<std::unique_ptr<sql::Db>> Registry::Impl::acquire_reader() const {
       return db;
     }
   }
-  return sql::Db::open(path, db_options(options, true));
+  return sql::open_db(path, db_options(options, true));
 }
 
 void Registry::Impl::release_reader(std::unique_ptr<sql::Db> db) const {

@@ -1,6 +1,8 @@
 // Crash-test writer: appends accepted episodes (with some credit purchases, veHAN events and
 // checkpoints in between) in a loop, and after each committed append writes "index episodeHash\n" to the
 // acknowledgement file in one write(). The crash test kills it with SIGKILL at random moments.
+// With a LANE argument several writers share one database: even-numbered episodes are the same in every
+// lane (each submitted by all of them at once), odd-numbered ones are the lane's own.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -14,10 +16,11 @@ using namespace han::registry;
 using namespace han::registry::testing;
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: registry_crash_child DB ACKFILE\n");
+  if (argc != 3 && argc != 4) {
+    std::fprintf(stderr, "usage: registry_crash_child DB ACKFILE [LANE]\n");
     return 2;
   }
+  const std::uint64_t lane = argc == 4 ? std::stoull(argv[3]) : 0;
   const RegistryConfig cfg = test_config();
   auto reg = Registry::open(argv[1], cfg);
   if (!reg) {
@@ -35,7 +38,8 @@ int main(int argc, char** argv) {
     if (i % 40 == 0) {
       (void)(*reg)->apply_ve_event({"v" + std::to_string(i), VeEvent::Op::create, contributor, uint256(1000 + i), t + 30 * 86400, t});
     }
-    auto out = reserve_and_accept(**reg, make_request(i, oracle, cfg.domain, contributor, t));
+    const std::uint64_t episode = i % 2 == 0 ? i : i + (lane << 32);
+    auto out = reserve_and_accept(**reg, make_request(episode, oracle, cfg.domain, contributor, t));
     if (!out) {
       std::fprintf(stderr, "accept %llu: %s %s\n", static_cast<unsigned long long>(i), out.error().code.c_str(),
                    out.error().detail.c_str());

@@ -1,5 +1,4 @@
 // hanctl log root|prove|verify and hanctl db check, run as a user would, over a real database.
-#include <sqlite3.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -8,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "registry_fixture.h"
+#include "db_backend.h"
 
 using namespace han;
 using namespace han::registry;
@@ -33,7 +32,8 @@ CliRun hanctl(const std::string& args) {
 
 struct CliTest : ::testing::Test {
   TempDir dir;
-  std::string db = dir.file("r.db");
+  std::string db = db_in(dir, "r.db");
+  std::string db_arg = "'" + db + "'";  // a PostgreSQL URI holds shell characters
   void SetUp() override {
     const RegistryConfig cfg = test_config();
     auto reg = Registry::open(db, cfg, {5000, false}).value();
@@ -50,11 +50,11 @@ struct CliTest : ::testing::Test {
 }  // namespace
 
 TEST_F(CliTest, RootProveVerify) {
-  const CliRun root = hanctl("log root --db " + db + " --size 7");
+  const CliRun root = hanctl("log root --db " + db_arg + " --size 7");
   ASSERT_EQ(root.code, 0) << root.out;
   EXPECT_EQ(nlohmann::json::parse(root.out)["root"], root7);
 
-  const CliRun inc = hanctl("log prove --db " + db + " --index 3 --size 7");
+  const CliRun inc = hanctl("log prove --db " + db_arg + " --index 3 --size 7");
   ASSERT_EQ(inc.code, 0) << inc.out;
   write("inc.json", inc.out);
   EXPECT_EQ(hanctl("log verify --proof " + dir.file("inc.json") + " --root " + root7).code, 0);
@@ -63,30 +63,27 @@ TEST_F(CliTest, RootProveVerify) {
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.out.find("root_mismatch"), std::string::npos) << bad.out;
 
-  const CliRun cons = hanctl("log prove --db " + db + " --from 7 --to 11");
+  const CliRun cons = hanctl("log prove --db " + db_arg + " --from 7 --to 11");
   ASSERT_EQ(cons.code, 0) << cons.out;
   write("cons.json", cons.out);
   const std::string root11 = nlohmann::json::parse(cons.out)["root2"];
   EXPECT_EQ(hanctl("log verify --proof " + dir.file("cons.json") + " --root1 " + root7 + " --root2 " + root11).code, 0);
   EXPECT_EQ(hanctl("log verify --proof " + dir.file("cons.json") + " --root1 " + wrong + " --root2 " + root11).code, 1);
-  EXPECT_NE(hanctl("log prove --db " + db + " --index 11").code, 0);
+  EXPECT_NE(hanctl("log prove --db " + db_arg + " --index 11").code, 0);
 }
 
 TEST_F(CliTest, DbCheck) {
-  const CliRun ok = hanctl("db check --db " + db);
+  const CliRun ok = hanctl("db check --db " + db_arg);
   EXPECT_EQ(ok.code, 0) << ok.out;
-  sqlite3* raw = nullptr;
-  ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(raw, "UPDATE log_nodes SET hash = zeroblob(32) WHERE level = 2 AND idx = 1", nullptr, nullptr, nullptr), SQLITE_OK);
-  sqlite3_close(raw);
-  const CliRun broken = hanctl("db check --db " + db);
+  exec_raw(db, "UPDATE log_nodes SET hash = zeroblob(32) WHERE level = 2 AND idx = 1");
+  const CliRun broken = hanctl("db check --db " + db_arg);
   EXPECT_EQ(broken.code, 1);
   EXPECT_NE(broken.out.find("log_nodes level 2"), std::string::npos) << broken.out;
 }
 
 // Issue 9, defect 6: the document's own roots prove nothing; sizes and indices must be integers.
 TEST_F(CliTest, VerifyNeedsATrustedRootAndIntegralFields) {
-  const CliRun inc = hanctl("log prove --db " + db + " --index 3 --size 7");
+  const CliRun inc = hanctl("log prove --db " + db_arg + " --index 3 --size 7");
   ASSERT_EQ(inc.code, 0) << inc.out;
   write("inc.json", inc.out);
   const CliRun untrusted = hanctl("log verify --proof " + dir.file("inc.json"));
@@ -109,7 +106,7 @@ TEST_F(CliTest, VerifyNeedsATrustedRootAndIntegralFields) {
   write("dup.json", inc.out.substr(0, inc.out.rfind('}')) + ",\"leaf_index\": 4}");
   EXPECT_EQ(hanctl("log verify --proof " + dir.file("dup.json") + " --root " + root7).code, 2);
 
-  const CliRun cons = hanctl("log prove --db " + db + " --from 7 --to 11");
+  const CliRun cons = hanctl("log prove --db " + db_arg + " --from 7 --to 11");
   write("cons.json", cons.out);
   EXPECT_EQ(hanctl("log verify --proof " + dir.file("cons.json") + " --root1 " + root7).code, 2);
 }
@@ -128,7 +125,7 @@ TEST_F(CliTest, VerifyAgainstASignedCheckpoint) {
     forged["typedData"]["message"]["rootHash"] = root7;  // a root the oracle never signed for size 11
     write("forged.json", forged.dump());
   }
-  const CliRun inc = hanctl("log prove --db " + db + " --index 9");
+  const CliRun inc = hanctl("log prove --db " + db_arg + " --index 9");
   ASSERT_EQ(inc.code, 0) << inc.out;
   write("inc.json", inc.out);
   const std::string signer = oracle.address().checksummed();
@@ -148,12 +145,12 @@ TEST_F(CliTest, DbCheckRefusesAnUnparsableAckedLine) {
   const std::string hash0 = reg->attestation_at(0).value()->attestation.episode_hash.hex();
   reg.reset();
   write("acked.txt", "0 " + hash0 + "\n\n");
-  const CliRun ok = hanctl("db check --db " + db + " --acked " + dir.file("acked.txt"));
+  const CliRun ok = hanctl("db check --db " + db_arg + " --acked " + dir.file("acked.txt"));
   EXPECT_EQ(ok.code, 0) << ok.out;
   for (const std::string& bad : {"0 " + hash0 + "\nnot-a-line\n", "0 " + hash0 + "\n1 0x1234\n",
                                 "x " + hash0 + "\n", "0 " + hash0 + " extra\n", "-1 " + hash0 + "\n"}) {
     write("acked.txt", bad);
-    const CliRun r = hanctl("db check --db " + db + " --acked " + dir.file("acked.txt"));
+    const CliRun r = hanctl("db check --db " + db_arg + " --acked " + dir.file("acked.txt"));
     EXPECT_EQ(r.code, 2) << bad << r.out;
     EXPECT_NE(r.out.find("line "), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("all checks passed"), std::string::npos) << r.out;
@@ -162,11 +159,8 @@ TEST_F(CliTest, DbCheckRefusesAnUnparsableAckedLine) {
 
 // Issue 9, defect 8: a database from a newer release is refused, not checked as if it were ours.
 TEST_F(CliTest, DbCheckRefusesAFutureSchema) {
-  sqlite3* raw = nullptr;
-  ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA user_version = 99", nullptr, nullptr, nullptr), SQLITE_OK);
-  sqlite3_close(raw);
-  const CliRun r = hanctl("db check --db " + db);
+  set_schema_version_raw(db, 99);
+  const CliRun r = hanctl("db check --db " + db_arg);
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("schema_too_new"), std::string::npos) << r.out;
   EXPECT_EQ(Registry::open_read_only(db).error().code, "schema_too_new");

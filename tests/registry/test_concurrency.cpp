@@ -1,6 +1,5 @@
 // Several threads append (accept) while others read roots and proofs: every proof a reader gets verifies
 // against the root it read at that size, all appends land exactly once, and the checker passes.
-#include <sqlite3.h>
 
 #include <atomic>
 #include <thread>
@@ -9,7 +8,7 @@
 
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
-#include "registry_fixture.h"
+#include "db_backend.h"
 
 using namespace han;
 using namespace han::registry;
@@ -18,7 +17,7 @@ using namespace han::registry::testing;
 TEST(Concurrency, WritersAndReadersAgree) {
   TempDir dir;
   const RegistryConfig cfg = test_config();
-  auto reg = Registry::open(dir.file("r.db"), cfg, {5000, false}).value();
+  auto reg = Registry::open(db_in(dir, "r.db"), cfg, {5000, false}).value();
   constexpr int kWriters = 3, kPerWriter = 40, kReaders = 3;
   std::atomic<int> failures{0}, proofs{0};
   std::atomic<bool> done{false};
@@ -65,7 +64,7 @@ TEST(Concurrency, WritersAndReadersAgree) {
   // 20 shared even episodes + 3 × 20 distinct odd ones.
   EXPECT_EQ(reg->log_size().value(), 20u + 3u * 20u);
   reg.reset();
-  const auto report = check_integrity(dir.file("r.db")).value();
+  const auto report = check_integrity(db_in(dir, "r.db")).value();
   EXPECT_TRUE(report.ok()) << report.failures.front();
 }
 
@@ -74,14 +73,11 @@ TEST(Concurrency, WritersAndReadersAgree) {
 TEST(Concurrency, BusyBeyondTheBoundIsAnError) {
   TempDir dir;
   const RegistryConfig cfg = test_config();
-  auto a = Registry::open(dir.file("r.db"), cfg, {50, false}).value();
-  sqlite3* other = nullptr;
-  ASSERT_EQ(sqlite3_open(dir.file("r.db").c_str(), &other), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(other, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
+  auto a = Registry::open(db_in(dir, "r.db"), cfg, {50, false}).value();
+  auto other = std::make_unique<ForeignWriter>(db_in(dir, "r.db"));
   const auto out = reserve_and_accept(*a, make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge));
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error().code, "db_busy");
-  sqlite3_exec(other, "ROLLBACK", nullptr, nullptr, nullptr);
-  sqlite3_close(other);
+  other.reset();
   EXPECT_TRUE(reserve_and_accept(*a, make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge)).ok());
 }

@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "han/registry/integrity.h"
-#include "registry_fixture.h"
+#include "db_backend.h"
 
 using namespace han;
 using namespace han::registry;
@@ -53,7 +53,7 @@ std::vector<AckedAppend> read_acks(const std::string& path) {
 
 TEST(Crash, SigkillAtRandomMomentsLosesNoAcknowledgedAppend) {
   TempDir dir;
-  const std::string db = dir.file("crash.db"), ack = dir.file("acks.txt");
+  const std::string db = db_in(dir, "crash.db"), ack = dir.file("acks.txt");
   std::mt19937 rng(4242);
   constexpr int kKills = 60;
   std::size_t acked_before = 0;

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "han/registry/integrity.h"
-#include "registry_fixture.h"
+#include "db_backend.h"
 
 using namespace han;
 using namespace han::registry;
@@ -20,7 +20,7 @@ struct CreditsTest : ::testing::Test {
   std::unique_ptr<Registry> open(const LedgerConfig& ledger) {
     RegistryConfig c = test_config();
     c.ledger = ledger;
-    return Registry::open(dir.file("r.db"), c, {5000, false}).value();
+    return Registry::open(db_in(dir, "r.db"), c, {5000, false}).value();
   }
 };
 
@@ -66,7 +66,7 @@ TEST_F(CreditsTest, RemainderGoesToLargestPoolAndSinkMode) {
   EXPECT_EQ(t.han_burned, 0);
   EXPECT_EQ(t.han_sunk, r.routed[0]);  // sink_transfer: the burn pool goes to the sink address
   reg.reset();
-  EXPECT_TRUE(check_integrity(dir.file("r.db")).value().ok());
+  EXPECT_TRUE(check_integrity(db_in(dir, "r.db")).value().ok());
 }
 
 TEST_F(CreditsTest, RefusesBadPurchasesAndReplaysAreNoOps) {
@@ -114,7 +114,7 @@ TEST_F(CreditsTest, CapacityBaseThenCreditsThenOverCapacity) {
   EXPECT_EQ(records[4].credits_bought, 1u);
   EXPECT_EQ(records[4].han_burned_or_sunk, uint256("300000000000000000"));  // burn 20% + sink 10%
   reg.reset();
-  EXPECT_TRUE(check_integrity(dir.file("r.db")).value().ok());
+  EXPECT_TRUE(check_integrity(db_in(dir, "r.db")).value().ok());
 }
 
 TEST_F(CreditsTest, ConfigValidation) {

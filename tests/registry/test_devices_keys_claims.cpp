@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "han/registry/claims.h"
-#include "registry_fixture.h"
+#include "db_backend.h"
 
 using namespace han;
 using namespace han::registry;
@@ -12,7 +12,7 @@ using namespace han::registry::testing;
 namespace {
 struct LedgerTest : ::testing::Test {
   TempDir dir;
-  std::unique_ptr<Registry> reg = Registry::open(dir.file("r.db"), test_config(), {5000, false}).value();
+  std::unique_ptr<Registry> reg = Registry::open(db_in(dir, "r.db"), test_config(), {5000, false}).value();
   PrivateKey wallet = key_from_seed("wallet");
   PrivateKey other_wallet = key_from_seed("other wallet");
   Address device = key_from_seed("device").address();
@@ -60,6 +60,6 @@ TEST_F(LedgerTest, ApiKeysAreHashedAndRoleChecked) {
 TEST(Claims, HardDisabled) {
   EXPECT_FALSE(kClaimsEnabled);
   TempDir dir;
-  auto reg = Registry::open(dir.file("r.db"), test_config()).value();
+  auto reg = Registry::open(db_in(dir, "r.db"), test_config()).value();
   EXPECT_EQ(reg->claim(key_from_seed("anyone").address()).error().code, "claims_disabled");
 }

@@ -1,11 +1,9 @@
 // The integrity checker notices tampering: a changed node, a removed leaf, a changed pool total,
 // a ve_history edit, a capacity overrun, and an acknowledged append that is missing.
-#include <sqlite3.h>
-
 #include <gtest/gtest.h>
 
 #include "han/registry/integrity.h"
-#include "registry_fixture.h"
+#include "db_backend.h"
 
 using namespace han;
 using namespace han::registry;
@@ -15,7 +13,7 @@ namespace {
 
 struct IntegrityTest : ::testing::Test {
   TempDir dir;
-  std::string path = dir.file("r.db");
+  std::string path = db_in(dir, "r.db");
   std::vector<AckedAppend> acked;
 
   void SetUp() override {
@@ -34,13 +32,7 @@ struct IntegrityTest : ::testing::Test {
   }
 
   // Edits the file behind the registry's back, with foreign keys off like a careless operator would.
-  void tamper(const char* sql) {
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    char* err = nullptr;
-    ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
-    sqlite3_close(db);
-  }
+  void tamper(const char* sql) { exec_raw(path, sql); }
 
   bool fails_with(const std::string& needle) {
     const auto report = check_integrity(path, acked).value();

@@ -1,13 +1,12 @@
 // The log in the database: accepted episodes become leaves; roots and proofs at past sizes match the
 // reference; checkpoints are signed once per size; the signing record refuses a second digest; a
 // duplicate or a failing acceptance records nothing new.
-#include <sqlite3.h>
 
 #include <gtest/gtest.h>
 
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
-#include "registry_fixture.h"
+#include "db_backend.h"
 
 using namespace han;
 using namespace han::registry;
@@ -20,7 +19,7 @@ struct LogTest : ::testing::Test {
   RegistryConfig cfg = test_config();
   PrivateKey oracle = key_from_seed("oracle");
   Address contributor = key_from_seed("contributor").address();
-  std::unique_ptr<Registry> reg = Registry::open(dir.file("r.db"), cfg, {5000, false}).value();
+  std::unique_ptr<Registry> reg = Registry::open(db_in(dir, "r.db"), cfg, {5000, false}).value();
 
   Signer signer() {
     return [this](const Bytes32& d) -> Result<std::vector<Signature>> { return std::vector<Signature>{sign_digest(oracle, d)}; };
@@ -162,7 +161,7 @@ TEST_F(LogTest, CheckpointsOncePerSize) {
   EXPECT_EQ(reg->make_checkpoint(kTge + 9500, failing).error().code, "keystore_locked");
   EXPECT_FALSE(reg->checkpoint_at(4).value().has_value());
   reg.reset();
-  const auto report = check_integrity(dir.file("r.db")).value();
+  const auto report = check_integrity(db_in(dir, "r.db")).value();
   EXPECT_TRUE(report.ok()) << report.failures.front();
 }
 
@@ -193,9 +192,9 @@ TEST_F(LogTest, DomainIsPinned) {
   reg.reset();
   RegistryConfig other = cfg;
   other.domain.chain_id = 1;
-  EXPECT_EQ(Registry::open(dir.file("r.db"), other).error().code, "domain_mismatch");
-  EXPECT_TRUE(Registry::open(dir.file("r.db"), cfg).ok());
-  auto ro = Registry::open_read_only(dir.file("r.db")).value();
+  EXPECT_EQ(Registry::open(db_in(dir, "r.db"), other).error().code, "domain_mismatch");
+  EXPECT_TRUE(Registry::open(db_in(dir, "r.db"), cfg).ok());
+  auto ro = Registry::open_read_only(db_in(dir, "r.db")).value();
   EXPECT_EQ(ro->config().domain.chain_id, cfg.domain.chain_id);
   EXPECT_EQ(ro->log_size().value(), 0u);
 }
@@ -205,7 +204,7 @@ TEST_F(LogTest, LedgerConfigIsPinned) {
   const auto refused = [&](auto change) {
     RegistryConfig other = cfg;
     change(other.ledger);
-    auto r = Registry::open(dir.file("r.db"), other);
+    auto r = Registry::open(db_in(dir, "r.db"), other);
     return r.ok() ? std::string("opened") : r.error().code + " " + r.error().field;
   };
   EXPECT_EQ(refused([](LedgerConfig& l) { l.credit_price_wei = 7; }), "ledger_config_mismatch ledger.credit_price_wei");
@@ -214,7 +213,7 @@ TEST_F(LogTest, LedgerConfigIsPinned) {
   EXPECT_EQ(refused([](LedgerConfig& l) { std::swap(l.routing_bps[0], l.routing_bps[1]); }),
             "ledger_config_mismatch ledger.routing_bps");
   EXPECT_EQ(refused([](LedgerConfig&) {}), "opened");
-  auto ro = Registry::open_read_only(dir.file("r.db")).value();
+  auto ro = Registry::open_read_only(db_in(dir, "r.db")).value();
   EXPECT_EQ(ro->config().ledger.credit_price_wei, cfg.ledger.credit_price_wei);
   EXPECT_EQ(ro->config().ledger.tge_time, cfg.ledger.tge_time);
   EXPECT_EQ(ro->config().ledger.routing_bps, cfg.ledger.routing_bps);
@@ -222,10 +221,7 @@ TEST_F(LogTest, LedgerConfigIsPinned) {
 
 TEST(Migrations, RefusesNewerSchema) {
   TempDir dir;
-  { ASSERT_TRUE(Registry::open(dir.file("r.db"), test_config()).ok()); }
-  sqlite3* raw = nullptr;
-  ASSERT_EQ(sqlite3_open(dir.file("r.db").c_str(), &raw), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA user_version = 99", nullptr, nullptr, nullptr), SQLITE_OK);
-  sqlite3_close(raw);
-  EXPECT_EQ(Registry::open(dir.file("r.db"), test_config()).error().code, "schema_too_new");
+  { ASSERT_TRUE(Registry::open(db_in(dir, "r.db"), test_config()).ok()); }
+  set_schema_version_raw(db_in(dir, "r.db"), 99);
+  EXPECT_EQ(Registry::open(db_in(dir, "r.db"), test_config()).error().code, "schema_too_new");
 }

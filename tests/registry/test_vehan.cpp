@@ -3,7 +3,7 @@
 // power = amount · (unlock − t) // MAXTIME, unlock = requested // WEEK · WEEK.
 #include <gtest/gtest.h>
 
-#include "registry_fixture.h"
+#include "db_backend.h"
 
 using namespace han;
 using namespace han::registry;
@@ -16,7 +16,7 @@ constexpr std::uint64_t kDay = 86400;
 
 struct VeHanTest : ::testing::Test {
   TempDir dir;
-  std::unique_ptr<Registry> reg = Registry::open(dir.file("r.db"), test_config(), {5000, false}).value();
+  std::unique_ptr<Registry> reg = Registry::open(db_in(dir, "r.db"), test_config(), {5000, false}).value();
   Address owner = key_from_seed("locker").address();
 
   VeEvent ev(std::string id, VeEvent::Op op, uint256 amount, std::uint64_t unlock, std::uint64_t at) {

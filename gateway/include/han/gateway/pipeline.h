@@ -86,6 +86,10 @@ struct GatewayHandle {
   std::vector<std::string> notes;
   GatewayPaths paths;
 };
-Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config);
+/// `database`: the registry location when not the SQLite file in DIR — a `postgresql://…` URI that
+/// several instances share (each with its own DIR holding the same keystore). The database pins the
+/// domain, ledger config and oracle key: an instance with another is refused.
+Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config,
+                                   const std::string& database = {});
 
 }  // namespace han::gateway

@@ -1,5 +1,7 @@
-// The registry: one SQLite database holding episodes, attestations, the verifiable log, checkpoints,
-// the signing record and the ledgers. Thread-safe: one writer at a time, many concurrent readers (WAL).
+// The registry: one database holding episodes, attestations, the verifiable log, checkpoints, the signing
+// record and the ledgers — a SQLite file (the embedded default) or, for a location `postgresql://…`, a
+// PostgreSQL database shared by several instances (docs/postgres.md). Thread- and process-safe: one
+// writer at a time across every process on the database, many concurrent readers.
 //
 // Every mutating call is one transaction that either applies fully or not at all. Busy beyond the
 // bounded wait is the error `db_busy`, never a silent drop.
@@ -41,6 +43,11 @@ class Registry {
   Registry& operator=(const Registry&) = delete;
 
   const RegistryConfig& config() const;
+
+  /// Records the oracle signer addresses on first call; later calls (any instance, any process) must name
+  /// the same ones, else `oracle_key_mismatch` (field `oracle.signers`): instances sharing one database
+  /// sign with one key.
+  Status pin_oracle_signers(const std::vector<Address>& signers);
 
   // --- Episodes (SPEC §2 steps 8–10) ---
   /// Re-checks the duplicate, then records capacity use, the attestation and its signing record, the log
