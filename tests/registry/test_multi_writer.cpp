@@ -99,7 +99,9 @@ TEST(MultiWriter, ConcurrentProcessesKeepOneLogAndLoseNothingAcknowledged) {
   }
   for (const auto& [hash, n] : leaves_per_episode) EXPECT_EQ(n, 1) << hash.hex();
   EXPECT_EQ(leaves_per_episode.size(), report->log_size);
-  for (const auto& cp : reg->checkpoints().value()) {
+  const std::vector<StoredCheckpoint> checkpoints = reg->checkpoints().value();
+  EXPECT_FALSE(checkpoints.empty());
+  for (const auto& cp : checkpoints) {
     EXPECT_EQ(cp.checkpoint.root_hash, reg->log_root(cp.checkpoint.tree_size).value()) << cp.checkpoint.tree_size;
   }
 }

@@ -199,6 +199,20 @@ TEST_F(LogTest, DomainIsPinned) {
   EXPECT_EQ(ro->log_size().value(), 0u);
 }
 
+// Instances sharing a database must sign with one key: the first one pins it, another is refused.
+TEST_F(LogTest, OracleSignersArePinned) {
+  const Address a = key_from_seed("oracle a").address(), b = key_from_seed("oracle b").address();
+  ASSERT_TRUE(reg->pin_oracle_signers({a}).ok());
+  EXPECT_TRUE(reg->pin_oracle_signers({a}).ok());
+  auto second = Registry::open(db_in(dir, "r.db"), cfg).value();  // another instance on the same database
+  const auto refused = second->pin_oracle_signers({b});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().code, "oracle_key_mismatch");
+  EXPECT_EQ(refused.error().field, "oracle.signers");
+  EXPECT_EQ(second->pin_oracle_signers({a, b}).error().code, "oracle_key_mismatch");
+  EXPECT_TRUE(second->pin_oracle_signers({a}).ok());
+}
+
 TEST_F(LogTest, LedgerConfigIsPinned) {
   reg.reset();
   const auto refused = [&](auto change) {
