@@ -18,9 +18,11 @@ function(han_add_both_backends target)
   if(NOT B_LABELS)
     set(B_LABELS fast)
   endif()
+  # gtest_discover_tests splits list-valued properties: one label, one variable (selecting the backend).
+  # RUN_SERIAL: every registry on the server shares one advisory writer lock, so tests would delay each other.
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX pg. TEST_LIST ${target}_pg_cases
-                       PROPERTIES LABELS "${B_LABELS};postgres" TIMEOUT ${B_TIMEOUT} FIXTURES_REQUIRED registry_pg
-                                  ENVIRONMENT "HAN_TEST_BACKEND=postgres;HAN_PG_STATE_DIR=${HAN_PG_STATE_DIR}")
+                       PROPERTIES LABELS ${B_LABELS} TIMEOUT ${B_TIMEOUT} FIXTURES_REQUIRED registry_pg RUN_SERIAL TRUE
+                                  ENVIRONMENT "HAN_PG_STATE_DIR=${HAN_PG_STATE_DIR}")
 endfunction()
 
 han_add_gtest(registry_store_tests SOURCES test_registry_log.cpp test_vehan.cpp test_credits.cpp

@@ -1,5 +1,5 @@
 // The registry tests run twice under CTest: on SQLite files and on a real PostgreSQL server started by
-// pg_server.sh (HAN_TEST_BACKEND=postgres; the server's URI in HAN_PG_STATE_DIR/uri). These helpers give a
+// pg_server.sh (when HAN_PG_STATE_DIR is set; the server's URI is in HAN_PG_STATE_DIR/uri). These helpers give a
 // test its database location and the few raw operations the tests need (tampering, holding the write
 // lock from outside), for either backend. A missing server throws: the test fails, it never skips.
 #pragma once
@@ -19,10 +19,7 @@
 
 namespace han::registry::testing {
 
-inline bool on_postgres() {
-  const char* b = std::getenv("HAN_TEST_BACKEND");
-  return b != nullptr && std::string(b) == "postgres";
-}
+inline bool on_postgres() { return std::getenv("HAN_PG_STATE_DIR") != nullptr; }
 
 /// The test server's database URI (throws when the server was not started).
 inline std::string pg_server_uri() {
@@ -30,7 +27,7 @@ inline std::string pg_server_uri() {
   std::ifstream in(std::string(state ? state : "") + "/uri");
   std::string uri;
   if (!state || !std::getline(in, uri) || uri.empty()) {
-    throw std::runtime_error("HAN_TEST_BACKEND=postgres but no test server URI (pg_server.sh start failed?)");
+    throw std::runtime_error("HAN_PG_STATE_DIR holds no test server URI (pg_server.sh start failed?)");
   }
   return uri;
 }
