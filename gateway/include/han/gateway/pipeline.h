@@ -107,6 +107,10 @@ struct GatewayHandle {
 };
 /// `cosigner`: `hanctl serve --cosigner` (own key, gate and signing record; signs only what it re-derived).
 /// Otherwise a quorum config with co-signers makes this node their leader.
-Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config, bool cosigner = false);
+/// `database`: the registry location when not the SQLite file in DIR — a `postgresql://…` URI that
+/// several instances share (each with its own DIR holding the same keystore). The database pins the
+/// domain, ledger config and oracle key: an instance with another is refused.
+Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config, bool cosigner = false,
+                                   const std::string& database = {});
 
 }  // namespace han::gateway
