@@ -1,5 +1,6 @@
 #include "session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 
@@ -93,6 +94,8 @@ class Session : public std::enable_shared_from_this<Session> {
     if (a.retry_after_s) res_.set(bhttp::field::retry_after, std::to_string(*a.retry_after_s));
     if (ctx_.draining) keep_alive_ = false;
     res_.keep_alive(keep_alive_);
+    // Says when an idle connection will be dropped, so that clients do not reuse it just as it closes.
+    if (keep_alive_) res_.set(bhttp::field::keep_alive, "timeout=" + std::to_string(std::max(1u, ctx_.config.read_timeout_ms / 1000)));
     res_.prepare_payload();
     stream_.expires_after(std::chrono::milliseconds(ctx_.config.read_timeout_ms));  // a client that never reads
     bhttp::async_write(stream_, res_, beast::bind_front_handler(&Session::on_write, shared_from_this()));
