@@ -27,6 +27,9 @@ const gw = await startGateway(hanctl, {
 const { base } = gw;
 const status = (field) => Number(fs.readFileSync(`/proc/${gw.pid}/status`, "utf8").match(new RegExp(`${field}:\\s+(\\d+)`))[1]);
 const fds = () => fs.readdirSync(`/proc/${gw.pid}/fd`).length;
+const fdTargets = () => fs.readdirSync(`/proc/${gw.pid}/fd`).map((n) => {
+  try { return fs.readlinkSync(`/proc/${gw.pid}/fd/${n}`).replace(/\[\d+\]$/, "[…]"); } catch { return "gone"; }
+});
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const tally = new Map();  // "kind status" → count
 const count = (kind, s) => tally.set(`${kind} ${s}`, (tally.get(`${kind} ${s}`) ?? 0) + 1);
@@ -58,18 +61,11 @@ try {
   };
   const ingestKeys = gw.keyList.filter((k) => k.role === "ingest").map((k) => k.key);
 
-  // Warm-up: one accepted episode, then the idle baseline and the bound.
+  // First episode: the replayer needs one.
   const warm = await nextEpisode();
   const w = await send(base, "POST", "/v1/episodes", { body: warm, key: ingestKeys[0] });
   check(w.status === 201, `warm-up episode → 201 (${w.status} ${w.text.slice(0, 200)})`);
   if (w.status === 201) accepted.push(warm.episodeHash);
-  await sleep(500);
-  const rssWarmKb = status("VmRSS"), fdIdle = fds();
-  // Each admitted job holds at most one body and one motion; a connection being read at most one body.
-  const boundKb = rssWarmKb + ((LIMITS.workers + LIMITS.queue) * 4 * LIMITS.maxBody + 64 * LIMITS.maxBody) / 1024 + 128 * 1024;
-  console.log(`soak: ${durationS} s; workers ${LIMITS.workers}, queue ${LIMITS.queue}, per key ${LIMITS.perKey}, max body ${LIMITS.maxBody} B`);
-  console.log(`soak: resident after warm-up ${(rssWarmKb / 1024).toFixed(0)} MiB; bound ${(boundKb / 1024).toFixed(0)} MiB; idle descriptors ${fdIdle}`);
-  stopAt = Date.now() + durationS * 1000;
   const running = () => Date.now() < stopAt;
 
   // Beyond capacity: 12 submitters on 6 keys (2 jobs each: 12) against 2 workers + a queue of 4.
@@ -135,7 +131,7 @@ try {
       count("churn", i % 2 ? "closed" : "slow");
     }
   };
-  let peakKb = 0, maxFds = 0;
+  let peakKb = 0, maxFds = 0, boundKb = Infinity;
   const sampler = async () => {
     const t0 = Date.now();
     while (running()) {
@@ -147,13 +143,32 @@ try {
       check(rss <= boundKb, `resident memory ${(rss / 1024).toFixed(0)} MiB within the bound`);
     }
   };
-  await Promise.all([...[...Array(12).keys()].map(submitter), replayer(), reader(), reader(), badClient(), churner(), churner(), sampler()]);
-
-  // Quiet again: descriptors back to idle once the slow clients' deadline has passed.
+  const traffic = () => Promise.all([...[...Array(12).keys()].map(submitter), replayer(), reader(), reader(), badClient(),
+                                     churner(), churner(), sampler()]);
+  // Warm-up: 15 s of the whole mix (every lazily opened database connection and pool slot exists after
+  // it), a quiet pause, then the idle baseline and the bound; then the soak itself.
+  stopAt = Date.now() + 15000;
+  await traffic();
   await sleep(LIMITS.readTimeoutMs * 2 + 1000);
-  const fdAfter = fds(), hwmKb = status("VmHWM");
-  console.log(`soak: after the traffic: descriptors ${fdAfter} (idle ${fdIdle}, most ${maxFds}); peak resident ${(hwmKb / 1024).toFixed(0)} MiB (bound ${(boundKb / 1024).toFixed(0)} MiB)`);
-  check(fdAfter <= fdIdle + 2, `no descriptor leak (${fdAfter} open after, ${fdIdle} idle)`);
+  const rssWarmKb = status("VmRSS"), fdIdle = fds(), idleTargets = fdTargets();
+  // Each admitted job holds at most one body and one motion; a connection being read at most one body.
+  boundKb = rssWarmKb + ((LIMITS.workers + LIMITS.queue) * 4 * LIMITS.maxBody + 64 * LIMITS.maxBody) / 1024 + 128 * 1024;
+  console.log(`soak: ${durationS} s; workers ${LIMITS.workers}, queue ${LIMITS.queue}, per key ${LIMITS.perKey}, max body ${LIMITS.maxBody} B`);
+  console.log(`soak: resident after warm-up ${(rssWarmKb / 1024).toFixed(0)} MiB; bound ${(boundKb / 1024).toFixed(0)} MiB; idle descriptors ${fdIdle}`);
+  stopAt = Date.now() + durationS * 1000;
+  await traffic();
+
+  // Quiet again: descriptors back to idle once the slow clients' deadline and the clients' keep-alive
+  // have passed (a leaked descriptor never comes back; give it 20 s).
+  let fdAfter = fds(), quietMs = 0;
+  for (; fdAfter > fdIdle + 2 && quietMs < 20000; quietMs += 1000) {
+    await sleep(1000);
+    fdAfter = fds();
+  }
+  const hwmKb = status("VmHWM");
+  console.log(`soak: after the traffic: descriptors ${fdAfter} after ${quietMs / 1000} s quiet (idle ${fdIdle}, most ${maxFds}); peak resident ${(hwmKb / 1024).toFixed(0)} MiB (bound ${(boundKb / 1024).toFixed(0)} MiB)`);
+  const grown = fdTargets().filter((t) => !idleTargets.includes(t));
+  check(fdAfter <= fdIdle + 2, `no descriptor leak (${fdAfter} open after, ${fdIdle} idle; new: ${grown.join(" ")})`);
   check(hwmKb <= boundKb, `peak resident memory ${(hwmKb / 1024).toFixed(0)} MiB within the bound ${(boundKb / 1024).toFixed(0)} MiB`);
 
   // Every 201 is in the log under a signed checkpoint.
