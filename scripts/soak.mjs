@@ -38,7 +38,7 @@ const bad = [];           // unexpected answers (first 20 kept)
 // dropped as idle just as the client reused it), tallied, so that one reset never ends the soak.
 const send = (...args) => call(...args).catch((e) => ({ status: "network", text: String(e?.cause?.code ?? e) }));
 const expect = (kind, r, allowed) => {
-  count(kind, r.status);
+  count(kind, r.status === "network" ? `network ${r.text}` : r.status);
   if (!allowed.includes(r.status) && bad.length < 20) bad.push(`${kind}: ${r.status} ${r.text?.slice(0, 200)}`);
 };
 
