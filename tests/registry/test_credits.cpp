@@ -88,7 +88,10 @@ TEST_F(CreditsTest, RefusesBadPurchasesAndReplaysAreNoOps) {
   EXPECT_EQ(reg->purchase_credits(changed).error().code, "event_id_conflict");
   // Nothing from the refused purchases was recorded.
   uint256 total = 0;
-  for (const auto& v : reg->pool_totals().value()) total += v;
+  // A named copy: ranging over `pool_totals().value()` would read the temporary Result after it is gone
+  // (ASan stack-use-after-scope; the range-for keeps only the reference value() returns alive).
+  const auto totals = reg->pool_totals().value();
+  for (const auto& v : totals) total += v;
   EXPECT_EQ(total, uint256("2000000000000000000"));
 }
 
