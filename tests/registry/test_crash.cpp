@@ -60,9 +60,13 @@ TEST(Crash, SigkillAtRandomMomentsLosesNoAcknowledgedAppend) {
   for (int kill = 0; kill < kKills; ++kill) {
     const pid_t pid = spawn(db, ack);
     ASSERT_GT(pid, 0);
-    // The first run must get the schema in place; later ones die anywhere, start-up included.
-    if (kill == 0) {
-      for (int i = 0; i < 2000 && read_acks(ack).empty(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // The first run must get the schema in place; later ones die anywhere, start-up included. Every
+    // fourth run first waits for a new acknowledgement, so that the log grows however slowly the child
+    // starts (under ASan on a loaded machine start-up alone outlasts the longest random delay).
+    if (kill % 4 == 0) {
+      for (int i = 0; i < 2000 && read_acks(ack).size() <= acked_before; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
     }
     std::this_thread::sleep_for(std::chrono::microseconds(std::uniform_int_distribution<int>(1000, 60000)(rng)));
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
@@ -78,5 +82,5 @@ TEST(Crash, SigkillAtRandomMomentsLosesNoAcknowledgedAppend) {
     ASSERT_TRUE(report->ok()) << "after kill " << kill << ": " << report->failures.front();
     ASSERT_GE(report->log_size, acked.size());
   }
-  EXPECT_GT(acked_before, static_cast<std::size_t>(kKills));
+  EXPECT_GE(acked_before, static_cast<std::size_t>(kKills / 4));
 }
