@@ -14,12 +14,13 @@ target_include_directories(han_gateway PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # hnswlib (Debian libhnswlib-dev) is header-only under /usr/include/hnswlib.
 target_link_libraries(han_gateway PUBLIC han::eip712 han::validator han::registry nlohmann_json::nlohmann_json
-                                  PRIVATE tomlplusplus::tomlplusplus Threads::Threads)
+                                  PRIVATE han::chain tomlplusplus::tomlplusplus Threads::Threads)
 
 file(GLOB HAN_HANCTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hanctl/*.cpp)
 add_executable(hanctl ${HAN_HANCTL_SOURCES})
 target_include_directories(hanctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/hanctl)
-target_link_libraries(hanctl PRIVATE han::gateway han::eip712 han::validator han::registry han::chain CLI11::CLI11
+target_link_libraries(hanctl PRIVATE han::gateway han::eip712 han::validator han::validator_zoo han::validator_eval
+                                     han::registry han::chain CLI11::CLI11
                                      spdlog::spdlog)
 
 # --- HTTP server (han::gateway_http; g-http's block) ---

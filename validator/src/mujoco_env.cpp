@@ -1,4 +1,4 @@
-#include "han/validator/mujoco_env.h"
+#include "mujoco_env.h"
 
 #include <array>
 #include <mutex>
@@ -30,6 +30,8 @@ Result<ModelPtr> load_mjcf(const std::string& path) {
     return ModelPtr(m, ModelDeleter{});
   });
 }
+
+double gravity_of(const mjModel* m) { return mju_norm3(m->opt.gravity); }
 
 DataPtr make_data(const mjModel* m) { return DataPtr(mj_makeData(m)); }
 

@@ -1,9 +1,11 @@
 // Stage 1 of the gate: kinematic checks, contacts, contact-consistent inverse dynamics, foot skate.
-#include "han/validator/stage1.h"
+#include "stage1_result.h"
+#include "mujoco_env.h"
 
 #include <algorithm>
 #include <cmath>
 
+#include "contact_dynamics.h"
 #include "stage1_internal.h"
 
 namespace han::validator {
@@ -58,9 +60,7 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
   const mjModel* m = robot.model.get();
   DataPtr d = make_data(m);
   ContactDynamics dyn(m, layout, config.dynamics);
-  const double g = std::sqrt(m->opt.gravity[0] * m->opt.gravity[0] + m->opt.gravity[1] * m->opt.gravity[1] +
-                             m->opt.gravity[2] * m->opt.gravity[2]);
-  const double mg = (robot.total_mass > 0 ? robot.total_mass : mj_getTotalmass(m)) * g;
+  const double mg = (robot.total_mass > 0 ? robot.total_mass : mj_getTotalmass(m)) * gravity_of(m);
   const std::size_t nj = layout.joint_dof_adr.size();
   const int count = samples.states.count;
   Stage1Series& s = r.series;

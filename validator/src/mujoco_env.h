@@ -1,4 +1,5 @@
-// MuJoCo wrapped once: error/warning handlers that do not exit the process, owned model and data.
+// MuJoCo wrapped once (internal to the validator): error/warning handlers that do not exit the process,
+// owned model and data.
 #pragma once
 
 #include <memory>
@@ -8,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include "han/eip712/result.h"
+#include "han/validator/robot.h"  // ModelPtr
 
 namespace han::validator {
 
@@ -17,8 +19,6 @@ struct ModelDeleter {
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
-/// Read-only after loading; shared by all workers.
-using ModelPtr = std::shared_ptr<const mjModel>;
 /// One per worker thread.
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
@@ -45,6 +45,10 @@ auto guarded_mujoco(const std::string& code, const std::string& field, F&& f) ->
     return make_error(code, "unknown error", field);
   }
 }
+
+/// |gravity| of the model: the validator's one source of g (m·g is the unit of the residual and the assist;
+/// the zoo's pendulum uses it too).
+double gravity_of(const mjModel* m);
 
 /// Loads an MJCF file. Fails with `model_load_failed` and MuJoCo's message.
 Result<ModelPtr> load_mjcf(const std::string& path);
