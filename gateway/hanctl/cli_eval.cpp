@@ -76,11 +76,19 @@ hv::EvalLoadOptions load_options(const EvalOptions& o) {
 
 // --stage1-only: stage 1's check values and residuals of every case, no simulation (for calibrating the
 // thresholds on large sets quickly); only the distributions are printed.
-void print_stage1_distributions(const hv::Gate& gate, const std::vector<hv::EvalCase>& cases) {
+void write_csv(const std::string& path, const std::vector<hv::EvalRow>& rows) {
+  if (path.empty()) return;
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f << hv::eval_rows_csv(rows);
+  if (!f) throw ExitError{1, "cannot write " + path};
+}
+
+void print_stage1_distributions(const hv::Gate& gate, const std::vector<hv::EvalCase>& cases, const std::string& csv) {
   const auto rows = hv::run_eval_stage1(gate, cases, [](std::size_t done, std::size_t total) {
     draw_progress(done, total, 0);
   });
-  std::cout << hv::format_check_distributions(rows);
+  write_csv(csv, rows);
+  std::cout << hv::format_check_distributions(rows, gate.config().bands);
 }
 
 void run_eval_command(const EvalOptions& o) {
@@ -96,7 +104,7 @@ void run_eval_command(const EvalOptions& o) {
   auto cases = hv::load_eval_cases(o.dir, *robot, load_options(o));
   if (!cases) throw ExitError{1, describe(cases.error())};
 
-  if (o.stage1_only) return print_stage1_distributions(*gate, *cases);
+  if (o.stage1_only) return print_stage1_distributions(*gate, *cases, o.csv);
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   hv::EvalRunOptions ro;
@@ -117,18 +125,14 @@ void run_eval_command(const EvalOptions& o) {
   std::fprintf(stderr, "%zu cases, %.1f s simulated in %.2f s wall (%.2f s CPU) on %d jobs: %.2f cases/s\n",
                rows.size(), sim_s, wall, cpu, jobs, wall > 0 ? static_cast<double>(rows.size()) / wall : 0.0);
 
-  if (!o.csv.empty()) {
-    std::ofstream f(o.csv, std::ios::binary | std::ios::trunc);
-    f << hv::eval_rows_csv(rows);
-    if (!f) throw ExitError{1, "cannot write " + o.csv};
-  }
+  write_csv(o.csv, rows);
   if (o.json) {
     std::cout << hv::eval_json(rows, summary).dump() << "\n";
     return;
   }
   if (o.rows) std::cout << hv::format_eval_rows(rows) << "\n";
   std::cout << hv::format_eval_tables(summary);
-  if (o.distributions) std::cout << "\n" << hv::format_check_distributions(rows);
+  if (o.distributions) std::cout << "\n" << hv::format_check_distributions(rows, gate->config().bands);
 }
 
 }  // namespace
@@ -150,7 +154,7 @@ void register_eval_commands(CLI::App& app) {
   cmd->add_flag("--rows", o->rows, "Also print one line per case");
   cmd->add_flag("--distributions", o->distributions,
                 "Also print the stage-1 check values: feasible percentiles, each fake kind's median");
-  cmd->add_flag("--stage1-only", o->stage1_only, "Run stage 1 alone and print only those distributions (fast)");
+  cmd->add_flag("--stage1-only", o->stage1_only, "Run stage 1 alone and print only those distributions (fast; --csv writes its rows)");
   cmd->add_option("--robot", o->robot, "Robot profile under the robots folder (default unitree_g1)");
   cmd->add_option("--robots-dir", o->robots_dir, "Robots folder (default: the project's robots/)");
   cmd->add_option("--config", o->config, "Gate config (default: the project's config/gate.json)");

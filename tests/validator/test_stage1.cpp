@@ -51,6 +51,11 @@ class Stage1 : public ::testing::Test {
       if (v.code == code && (frame < 0 || v.frame == frame)) return true;
     return false;
   }
+  static double windowed_torque(const Stage1Result& r) {
+    for (const Reason& c : r.checks)
+      if (c.code == "torque_window") return c.value;
+    return -1.0;
+  }
   static std::string all(const Stage1Result& r) {
     std::string s;
     for (const auto& x : r.reasons) s += x + "\n";
@@ -313,6 +318,41 @@ TEST_F(Stage1, TimeWarpedMotionNeedsMoreThanTheMotorsGive) {
   const Stage1Result slow = run(standing(4.0, squat(0.25))), fast = run(standing(4.0, squat(2.5)));
   EXPECT_GT(fast.torque_ratio_window_peak, 1.5 * slow.torque_ratio_window_peak);
   EXPECT_GT(fast.residual_g_window_peak, slow.residual_g_window_peak);
+}
+
+TEST_F(Stage1, TorqueBeyondTheMotorsOnAverageIsAViolation) {
+  // The same deep squat at 0.25 Hz and at 2.5 Hz (a 10× time warp): the warp needs more torque on average
+  // over torque_window_s, and a limit between the two rejects it alone. (The G1's knees and hips are
+  // strong for its mass: even this warp stays inside them — its residual catches it, the test above.)
+  auto squat = [](double rate) {
+    return [rate](MotionFrame& f, double t) {
+      const double s = 0.5 - 0.5 * std::cos(2 * M_PI * rate * t);
+      f.joints[0] -= 0.6 * s, f.joints[6] -= 0.6 * s;
+      f.joints[3] += 1.2 * s, f.joints[9] += 1.2 * s;
+      f.joints[4] -= 0.6 * s, f.joints[10] -= 0.6 * s;
+      f.root_pos[2] -= 0.2 * s;
+    };
+  };
+  const Motion slow_m = standing(4.0, squat(0.25)), fast_m = standing(4.0, squat(2.5));
+  const double slow = windowed_torque(run(slow_m)), fast = windowed_torque(run(fast_m));
+  EXPECT_GT(fast, 1.3 * slow);
+  EXPECT_LT(fast, Stage1Config{}.max_window_torque_ratio);
+  Stage1Config between;
+  between.max_window_torque_ratio = 0.5 * (slow + fast);
+  EXPECT_FALSE(has(run(slow_m, between), "torque_window"));
+  EXPECT_TRUE(has(run(fast_m, between), "torque_window"));
+}
+
+TEST_F(Stage1, TorqueRuleReadsTheWindowedMean) {
+  // Standing holds a steady gravity torque: a limit below it breaks the rule, one just above does not.
+  const Motion m = standing(2.0);
+  const double held = windowed_torque(run(m));
+  ASSERT_GT(held, 0.0);
+  Stage1Config strict;
+  strict.max_window_torque_ratio = 0.5 * held;
+  EXPECT_TRUE(has(run(m, strict), "torque_window"));
+  strict.max_window_torque_ratio = 1.01 * held;
+  EXPECT_FALSE(has(run(m, strict), "torque_window"));
 }
 
 TEST_F(Stage1, TheSmoothingFitReadsForcesNotJitter) {

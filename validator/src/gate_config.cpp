@@ -23,6 +23,8 @@ std::optional<Error> read_stage1(const nlohmann::json& j, Stage1Config& c) {
   f.number("max_root_angular_speed_rad_s", c.max_root_angular_speed_rad_s, 0, 1e4);
   f.number("floor_penetration_tolerance_m", c.floor_penetration_tolerance_m, 0, 10);
   f.number("max_root_tilt_deg", c.max_root_tilt_deg, 0, 180);
+  f.number("torque_window_s", c.torque_window_s, 0, 100);
+  f.number("max_window_torque_ratio", c.max_window_torque_ratio, 0, 1e4);
   f.number("contact_height_on_m", c.contact_height_on_m, 0, 1);
   f.number("contact_height_off_m", c.contact_height_off_m, 0, 1);
   f.number("contact_speed_on_m_s", c.contact_speed_on_m_s, 0, 100);
@@ -62,6 +64,8 @@ nlohmann::json to_json(const Stage1Config& c) {
           {"max_root_angular_speed_rad_s", c.max_root_angular_speed_rad_s},
           {"floor_penetration_tolerance_m", c.floor_penetration_tolerance_m},
           {"max_root_tilt_deg", c.max_root_tilt_deg},
+          {"torque_window_s", c.torque_window_s},
+          {"max_window_torque_ratio", c.max_window_torque_ratio},
           {"contact_height_on_m", c.contact_height_on_m},
           {"contact_height_off_m", c.contact_height_off_m},
           {"contact_speed_on_m_s", c.contact_speed_on_m_s},

@@ -144,10 +144,6 @@ Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const 
     stage1::check_joints(m, *layout, motion, fit, config, log);
     stage1::check_root(motion, fit, config, log);
     stage1::check_floor(m, kin, *contacts, config, stage1::persistence_frames(config, motion.fps), log);
-    r.checks = log.checks();
-    r.violations = log.sorted(config.max_violations_listed);
-    for (const auto& v : r.violations) r.reasons.push_back(v.reason());
-    r.kinematic_ok = r.violations.empty();
     const auto groups = stage1::group_motion(kin, *contacts, motion.fps);
     r.contacts_from_flags = motion.has_contacts();
     r.foot_skate_cm_s = stage1::foot_skate_cm_s(groups, stage1::static_contacts(motion, groups, config),
@@ -156,6 +152,11 @@ Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const 
     auto samples = id_samples(config.smoothing_cutoff_hz > 0 ? fit.smoothed : motion, *layout, m, config.id_rate_hz);
     if (!samples) return samples.error();
     run_dynamics(robot, *layout, *contacts, *samples, stage1::dynamic_contacts(motion, groups, config), config, r);
+    stage1::check_torques(robot, r.series, samples->states.rate_hz, config, log);
+    r.checks = log.checks();
+    r.violations = log.sorted(config.max_violations_listed);
+    for (const auto& v : r.violations) r.reasons.push_back(v.reason());
+    r.kinematic_ok = r.violations.empty();
   } catch (const MujocoError& e) {
     return make_error("mujoco_error", e.what(), "");
   }

@@ -75,6 +75,11 @@ void check_root(const Motion& motion, const FittedMotion& fit, const Stage1Confi
 void check_floor(const mjModel* m, const FrameKinematics& k, const ContactLayout& contacts, const Stage1Config& c,
                  int run, ViolationLog& log);
 
+/// The implied joint torques against the robot's limits, per joint (stage1_torque.cpp); `rate_hz` is
+/// the series' sample rate.
+void check_torques(const Robot& robot, const Stage1Series& s, double rate_hz, const Stage1Config& c,
+                   ViolationLog& log);
+
 using GroupFlags = std::vector<std::array<std::uint8_t, kContactGroups>>;
 
 /// Per frame and group: lowest sole height and mean horizontal sole speed (central differences).

@@ -20,7 +20,7 @@ namespace han::validator {
 /// One hard kinematic violation: `code` is stable, `frame` the first frame it occurred in (0-based).
 struct KinematicViolation {
   std::string code;    ///< joint_limit, joint_speed, joint_acc, root_speed, root_acc, root_angular_speed,
-                       ///< floor_penetration, upside_down, non_finite
+                       ///< floor_penetration, upside_down, non_finite, torque_window
   int frame = 0;
   int count = 1;       ///< frames with this code (and joint, where there is one)
   double value = 0;    ///< the worst value over those frames (NaN for non_finite)

@@ -23,23 +23,25 @@ void sort_values(std::vector<double>& v) {
   std::sort(v.begin(), v.end(), [](double a, double b) { return std::isnan(b) ? !std::isnan(a) : a < b; });
 }
 
-// Every row's values by code: the stage-1 checks plus the two residual statistics the bands read.
-std::vector<Reason> values_of(const EvalRow& r) {
+// Every row's values by code: the stage-1 checks plus the stage-1 statistics the bands read, with the
+// bands' limits.
+std::vector<Reason> values_of(const EvalRow& r, const BandConfig& bands) {
   std::vector<Reason> v = r.checks;
-  v.push_back({"residual_g_mean", r.residual_g_mean, NAN, ""});
-  v.push_back({"residual_g_window_peak", r.residual_g_window_peak, NAN, ""});
+  v.push_back({"residual_g_mean", r.residual_g_mean, bands.reject_max_residual_mean_g, ""});
+  v.push_back({"residual_g_window_peak", r.residual_g_window_peak, bands.reject_max_residual_window_g, ""});
+  v.push_back({"foot_skate_cm_s", r.foot_skate_cm_s, bands.reject_max_skate_cm_s, ""});
   return v;
 }
 
 }  // namespace
 
-std::string format_check_distributions(const std::vector<EvalRow>& rows) {
+std::string format_check_distributions(const std::vector<EvalRow>& rows, const BandConfig& bands) {
   std::map<std::string, double> limits;
   std::map<std::string, std::vector<double>> real;
   std::map<std::string, std::map<std::string, std::vector<double>>> fake;  // code → kind → values
   for (const EvalRow& r : rows) {
     if (!r.ran) continue;
-    for (const Reason& c : values_of(r)) {
+    for (const Reason& c : values_of(r, bands)) {
       if (!std::isnan(c.limit)) limits[c.code] = c.limit;
       (r.feasible ? real[c.code] : fake[c.code][r.kind]).push_back(c.value);
     }

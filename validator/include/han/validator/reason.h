@@ -10,7 +10,8 @@ namespace han::validator {
 
 struct Reason {
   /// Stable: joint_limit, joint_speed, joint_acc, root_speed, root_acc, root_angular_speed,
-  /// root_jump, floor_penetration, upside_down, non_finite (stage 1, kinematic); residual_g_mean, residual_g_window_peak,
+  /// root_jump, floor_penetration, upside_down, non_finite, torque_window (stage 1, kinematic); residual_g_mean,
+  /// residual_g_window_peak,
   /// foot_skate_cm_s, tracked_s (reject rules); not_survived, fall; b_mpjpe_mm, b_foot_skate_cm_s,
   /// b_assist_g_mean, a_mpjpe_mm, a_foot_skate_cm_s, a_assist_g_mean (what keeps a survivor out of B / A).
   std::string code;

@@ -87,7 +87,9 @@ struct EvalRunOptions {
 std::vector<EvalRow> run_eval(const Gate& gate, const std::vector<EvalCase>& cases, const EvalRunOptions& options);
 
 /// Stage 1 alone on every case, no simulation (`hanctl eval --stage1-only`: calibrating the thresholds on
-/// large sets quickly): rows with `ran`, `checks`, residual_g_mean and residual_g_window_peak set.
+/// large sets quickly): rows with `ran`, `checks`, residual_g_mean, residual_g_window_peak,
+/// foot_skate_cm_s and duration_s set, and `reasons` the bands' reject reasons that stage 1 alone gives
+/// (stage 2 taken as tracked to the end).
 /// `progress` as in run_eval (called from this thread).
 std::vector<EvalRow> run_eval_stage1(const Gate& gate, const std::vector<EvalCase>& cases,
                                      const std::function<void(std::size_t done, std::size_t total)>& progress = {});
@@ -121,9 +123,10 @@ EvalSummary summarize_eval(const std::vector<EvalRow>& rows);
 std::string format_eval_tables(const EvalSummary& s);
 /// One line per case.
 std::string format_eval_rows(const std::vector<EvalRow>& rows);
-/// Per stage-1 check (and the residual's mean and windowed peak): its limit, the feasible cases'
-/// percentiles (50, 95, 99, max) and each fake kind's median — what the thresholds are set from.
-std::string format_check_distributions(const std::vector<EvalRow>& rows);
+/// Per stage-1 check (and the residual's mean and windowed peak, φ, with the limits of `bands`): its
+/// limit, the feasible cases' percentiles (50, 95, 99, max) and each fake kind's median — what the
+/// thresholds are set from.
+std::string format_check_distributions(const std::vector<EvalRow>& rows, const BandConfig& bands);
 /// CSV, one row per case, with a header; the stage-1 check values come last, one column per code.
 std::string eval_rows_csv(const std::vector<EvalRow>& rows);
 /// {"rows": [...], "summary": {...}}.
