@@ -64,6 +64,17 @@ class Stage1 : public ::testing::Test {
 };
 Robot* Stage1::robot_ = nullptr;
 
+// A deep squat (hips, knees, ankles) at `rate` Hz, as an edit for Stage1::standing.
+auto squat(double rate) {
+  return [rate](MotionFrame& f, double t) {
+    const double s = 0.5 - 0.5 * std::cos(2 * M_PI * rate * t);
+    f.joints[0] -= 0.6 * s, f.joints[6] -= 0.6 * s;
+    f.joints[3] += 1.2 * s, f.joints[9] += 1.2 * s;
+    f.joints[4] -= 0.6 * s, f.joints[10] -= 0.6 * s;
+    f.root_pos[2] -= 0.2 * s;
+  };
+}
+
 double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
   return x * x * (3 - 2 * x);
@@ -306,15 +317,6 @@ TEST_F(Stage1, Deterministic) {
 
 TEST_F(Stage1, TimeWarpedMotionNeedsMoreThanTheMotorsGive) {
   // A deep squat (hips, knees, ankles) at 0.25 Hz, then the same played 10× faster.
-  auto squat = [](double rate) {
-    return [rate](MotionFrame& f, double t) {
-      const double s = 0.5 - 0.5 * std::cos(2 * M_PI * rate * t);
-      f.joints[0] -= 0.6 * s, f.joints[6] -= 0.6 * s;
-      f.joints[3] += 1.2 * s, f.joints[9] += 1.2 * s;
-      f.joints[4] -= 0.6 * s, f.joints[10] -= 0.6 * s;
-      f.root_pos[2] -= 0.2 * s;
-    };
-  };
   const Stage1Result slow = run(standing(4.0, squat(0.25))), fast = run(standing(4.0, squat(2.5)));
   EXPECT_GT(fast.torque_ratio_window_peak, 1.5 * slow.torque_ratio_window_peak);
   EXPECT_GT(fast.residual_g_window_peak, slow.residual_g_window_peak);
@@ -324,15 +326,6 @@ TEST_F(Stage1, TorqueBeyondTheMotorsOnAverageIsAViolation) {
   // The same deep squat at 0.25 Hz and at 2.5 Hz (a 10× time warp): the warp needs more torque on average
   // over torque_window_s, and a limit between the two rejects it alone. (The G1's knees and hips are
   // strong for its mass: even this warp stays inside them — its residual catches it, the test above.)
-  auto squat = [](double rate) {
-    return [rate](MotionFrame& f, double t) {
-      const double s = 0.5 - 0.5 * std::cos(2 * M_PI * rate * t);
-      f.joints[0] -= 0.6 * s, f.joints[6] -= 0.6 * s;
-      f.joints[3] += 1.2 * s, f.joints[9] += 1.2 * s;
-      f.joints[4] -= 0.6 * s, f.joints[10] -= 0.6 * s;
-      f.root_pos[2] -= 0.2 * s;
-    };
-  };
   const Motion slow_m = standing(4.0, squat(0.25)), fast_m = standing(4.0, squat(2.5));
   const double slow = windowed_torque(run(slow_m)), fast = windowed_torque(run(fast_m));
   EXPECT_GT(fast, 1.3 * slow);

@@ -44,15 +44,7 @@ Result<Samples> id_samples(const Motion& motion, const QposLayout& layout, const
 
 // Max of the running mean over `window` samples (the whole series when shorter).
 double window_peak(const std::vector<double>& v, double window) {
-  const std::size_t w = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(window)), 1, std::max<std::size_t>(v.size(), 1));
-  if (v.empty()) return 0.0;
-  double sum = 0, best = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    sum += v[i];
-    if (i >= w) sum -= v[i - w];
-    if (i + 1 >= w) best = std::max(best, sum / static_cast<double>(w));
-  }
-  return best;
+  return stage1::window_mean_peak(v, 1, 0, static_cast<int>(std::lround(window))).first;
 }
 
 void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLayout& contacts,

@@ -42,6 +42,22 @@ void peak_rule(ViolationLog& log, const std::string& code, int key, const std::v
 
 }  // namespace
 
+std::pair<double, int> window_mean_peak(const std::vector<double>& x, std::size_t stride, std::size_t offset, int w) {
+  const std::size_t n = stride > 0 ? x.size() / stride : 0;
+  const std::size_t r = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(w, 1)), 1, std::max<std::size_t>(n, 1));
+  double sum = 0, best = 0;
+  int at = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    sum += x[k * stride + offset];
+    if (k >= r) sum -= x[(k - r) * stride + offset];
+    if (k + 1 >= r && sum / static_cast<double>(r) > best) {
+      best = sum / static_cast<double>(r);
+      at = static_cast<int>(k + 1 - r);
+    }
+  }
+  return {best, at};
+}
+
 int persistence_frames(const Stage1Config& c, double fps) {
   return std::max(1, static_cast<int>(std::lround(c.min_violation_s * fps)));
 }

@@ -35,6 +35,10 @@ void fit_rotation(const SmoothingFit& fit, const Motion& m, FittedMotion& out);
 /// any sample is NaN: a metric that is not a number must fail its check.
 std::pair<double, int> persistent_peak(const std::vector<double>& x, std::size_t stride, std::size_t offset, int run);
 
+/// The highest mean of x[k·stride + offset] over `w` consecutive samples (the whole series when shorter;
+/// 0 when empty) and the first sample of that window. A NaN sample never wins: callers check finiteness.
+std::pair<double, int> window_mean_peak(const std::vector<double>& x, std::size_t stride, std::size_t offset, int w);
+
 /// World positions the checks need, per raw frame (one mj_kinematics each).
 struct FrameKinematics {
   int frames = 0;

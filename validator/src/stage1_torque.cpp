@@ -9,27 +9,6 @@
 #include "stage1_internal.h"
 
 namespace han::validator::stage1 {
-namespace {
-
-// Max over windows of `w` samples of the mean of x[k·stride + offset] (finite), and the window's first sample.
-std::pair<double, int> window_mean_peak(const std::vector<double>& x, std::size_t stride, std::size_t offset, int w) {
-  const std::size_t n = stride > 0 ? x.size() / stride : 0;
-  const std::size_t r = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(w, 1)), 1, std::max<std::size_t>(n, 1));
-  double sum = 0, best = 0;
-  int at = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    sum += x[k * stride + offset];
-    if (k >= r) sum -= x[(k - r) * stride + offset];
-    if (k + 1 >= r && sum / static_cast<double>(r) > best) {
-      best = sum / static_cast<double>(r);
-      at = static_cast<int>(k + 1 - r);
-    }
-  }
-  return {best, at};
-}
-
-}  // namespace
-
 void check_torques(const Robot& robot, const Stage1Series& s, double rate_hz, const Stage1Config& c,
                    ViolationLog& log) {
   const std::size_t nj = robot.profile.torque_limits.size();
