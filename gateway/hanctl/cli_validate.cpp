@@ -42,14 +42,14 @@ hv::Motion read_input(const ValidateOptions& o, const hv::Robot& robot) {
 
 void print_human(const hv::GateResult& r) {
   std::printf("survived %s, tracked %.2f of %.2f s, band %d (%s)\n", r.survived ? "yes" : "no", r.tracked_s,
-              r.duration_s, r.band, r.band_name.c_str());
+              r.duration_s, han::validator::band_number(r.band), r.band_name.c_str());
   std::printf("mpjpe %.1f mm (world %.1f), foot skate %.2f cm/s, residual %.3f/%.3f m·g, assist %.3f/%.3f m·g "
               "(budget %.2f)\n",
               r.mpjpe_mm, r.world_mpjpe_mm, r.foot_skate_cm_s, r.residual_g_mean, r.residual_g_peak, r.assist_g_mean,
               r.assist_g_peak, r.assist_budget);
   for (const auto& why : r.reasons) std::printf("  reason: %s\n", why.text().c_str());
-  std::printf("episode %s\nvalidator %s\nsim %.2f s in %.2f s wall\n", r.episode_hash.c_str(),
-              r.validator_id.c_str(), r.sim_seconds, r.wall_seconds);
+  std::printf("episode %s\nvalidator %s\nsim %.2f s in %.2f s wall\n", r.episode_hash.hex().c_str(),
+              r.validator_id.hex().c_str(), r.sim_seconds, r.wall_seconds);
 }
 
 void run_validate(const ValidateOptions& o) {

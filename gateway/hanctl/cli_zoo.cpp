@@ -70,7 +70,7 @@ struct FakeOptions {
   std::string file;
   std::string out;
   std::string format;
-  double fps = 0;
+  std::optional<double> fps;  // given: passed on as is (0, -1 and NaN are refused, not replaced by 30)
   int joints = 29;
   std::string robot = "unitree_g1";
   std::string robots_dir = HAN_ROBOTS_DIR;
@@ -86,7 +86,7 @@ void run_fake(const FakeOptions& o) {
   }
   hv::MotionLimits limits;
   limits.expected_joints = o.joints;  // a CSV row's contact columns are only told apart by the joint count
-  auto m = hv::read_motion_file(o.file, format, o.fps > 0 ? std::optional<double>(o.fps) : std::nullopt, limits);
+  auto m = hv::read_motion_file(o.file, format, o.fps, limits);
   if (!m) throw ExitError{1, "cannot read motion " + o.file + ": " + m.error().code + " at " + m.error().field};
   auto robot = hv::load_robot(o.robots_dir, o.robot);
   if (!robot) throw ExitError{1, robot.error().code + " at " + robot.error().field + ": " + robot.error().detail};

@@ -131,10 +131,10 @@ Answer Pipeline::cosign_attestation(const nlohmann::json& body) const {
     // Another validatorId explains every other difference: it is the field named.
     const bool other_gate = proposed->validator_id != ours.validator_id;
     Answer refused = refuse(409, "attestation_differs",
-                            "this co-signer derives another attestation (its validatorId " + a->gate.validator_id + ")",
+                            "this co-signer derives another attestation (its validatorId " + a->gate.validator_id.hex() + ")",
                             other_gate ? "validatorId" : diff.front()["field"].get<std::string>());
     refused.body["differences"] = diff;
-    refused.body["validatorId"] = a->gate.validator_id;
+    refused.body["validatorId"] = a->gate.validator_id.hex();
     return refused;
   }
   return reserve_and_sign(p, registry::SigningKind::attestation, a->episode_hash.view(), *digest, ours.timestamp);

@@ -84,8 +84,8 @@ eip712::MotionAttestation attestation_of(const Assessed& a, std::uint64_t timest
   m.task_id = eip712::task_id(a.request.task);
   m.quality_bps = eip712::quality_bps(a.quality);
   m.physics = a.physics;
-  m.band = static_cast<std::uint8_t>(a.gate.band);
-  m.validator_id = *Bytes32::from_hex(a.gate.validator_id);
+  m.band = static_cast<std::uint8_t>(validator::band_number(a.gate.band));
+  m.validator_id = a.gate.validator_id;
   m.timestamp = timestamp;
   return m;
 }
@@ -143,7 +143,7 @@ Status gate_and_quality(const Pipeline::Impl& p, Assessed& a) {
 Answer reject(const Pipeline::Impl& p, const Assessed& a) {
   registry::RejectRequest r;
   r.episode_hash = a.episode_hash;
-  r.validator_id = *Bytes32::from_hex(a.gate.validator_id);
+  r.validator_id = a.gate.validator_id;
   r.contributor = a.request.contributor;
   r.meta = meta_of(a);
   r.metrics = metrics_of(a.gate);
@@ -200,7 +200,7 @@ Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, const Assessed& a, con
   r.quality = a.quality;
   r.novelty = a.novelty;
   r.near_duplicate = a.novelty && *a.novelty < p.deps.config.quality.near_duplicate_below;
-  r.weight = weight_factors(a.request.task, a.request.diversity, a.gate.band, p.deps.config.quality,
+  r.weight = weight_factors(a.request.task, a.request.diversity, validator::band_number(a.gate.band), p.deps.config.quality,
                             p.deps.gate->config().bands);
   r.flags = a.flags;
   r.embedding = a.request.embedding;
@@ -235,7 +235,7 @@ Answer Pipeline::submit_episode(const nlohmann::json& request) const {
   if (*known) return answer_stored(*impl_, **known, 200);
   if (auto s = novelty(*impl_, a); !s) return answer_error(s.error());
   if (auto s = gate_and_quality(*impl_, a); !s) return answer_error(s.error());
-  if (a.gate.band == 0) return reject(*impl_, a);
+  if (a.gate.band == validator::Band::reject) return reject(*impl_, a);
   auto out = attest(*impl_, a, request);
   if (!out) return answer_error(out.error());
   return answer_stored(*impl_, out->stored, out->duplicate ? 200 : 201);
@@ -257,9 +257,9 @@ Answer Pipeline::validate_episode(const nlohmann::json& request) const {
   const auto physics = eip712::PhysicsMetrics::from_gate(g.survived, g.tracked_s, g.mpjpe_mm, g.foot_skate_cm_s,
                                                          g.residual_g_mean, g.assist_g_mean);
   return Answer{200,
-                {{"episodeHash", g.episode_hash},
-                 {"validatorId", g.validator_id},
-                 {"band", g.band},
+                {{"episodeHash", g.episode_hash.hex()},
+                 {"validatorId", g.validator_id.hex()},
+                 {"band", validator::band_number(g.band)},
                  {"bandName", g.band_name},
                  {"reasons", g.reasons},
                  {"metrics", physics_json(physics)},

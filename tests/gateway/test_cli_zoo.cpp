@@ -86,6 +86,10 @@ TEST_F(CliZoo, FakeAppliesATransformToAnyMotionFile) {
   EXPECT_FALSE(han::validator::parse_motion_csv(slurp(nan), 30.0, limits).ok());
   EXPECT_NE(hanctl("fake levitate '" + (out / "stand.csv").string() + "' --out '" + nan.string() + "'"), 0);
   EXPECT_NE(hanctl("fake floating '" + (dir_ / "missing.csv").string() + "' --out '" + nan.string() + "'"), 0);
+  // A frame rate that is not a positive number is refused, not replaced by 30 (issue 9, defect 9).
+  for (const char* fps : {"0", "-1", "nan"})
+    EXPECT_NE(hanctl("fake floating '" + (out / "stand.csv").string() + "' --fps " + fps + " --out '" + nan.string() + "'"), 0)
+        << fps;
   EXPECT_EQ(hanctl("fake --help"), 0);
 }
 

@@ -25,19 +25,19 @@ TEST(Bands, FollowSpecOrder) {
   in.tracked_s = 10;
   in.mpjpe_mm = 30;
   in.foot_skate_cm_s = 2;
-  EXPECT_EQ(assign_band(in, c).band, 5);
+  EXPECT_EQ(assign_band(in, c).band, Band::A);
   EXPECT_EQ(assign_band(in, c).name, "A");
   in.mpjpe_mm = 60;
-  EXPECT_EQ(assign_band(in, c).band, 4);
+  EXPECT_EQ(assign_band(in, c).band, Band::B);
   in.foot_skate_cm_s = 9;
-  EXPECT_EQ(assign_band(in, c).band, 3);
+  EXPECT_EQ(assign_band(in, c).band, Band::C);
   in.survived = false;
   in.tracked_s = 1.5;
-  EXPECT_EQ(assign_band(in, c).band, 1);
+  EXPECT_EQ(assign_band(in, c).band, Band::reduced);
   in.tracked_s = 2.5;
-  EXPECT_EQ(assign_band(in, c).band, 2);
+  EXPECT_EQ(assign_band(in, c).band, Band::low);
   in.tracked_s = 0.5;
-  EXPECT_EQ(assign_band(in, c).band, 0);
+  EXPECT_EQ(assign_band(in, c).band, Band::reject);
 }
 
 TEST(Bands, RejectRules) {
@@ -46,23 +46,23 @@ TEST(Bands, RejectRules) {
   in.survived = true;
   in.tracked_s = 10;
   in.foot_skate_cm_s = c.reject_max_skate_cm_s + 1;  // skate spam
-  EXPECT_EQ(assign_band(in, c).band, 0);
+  EXPECT_EQ(assign_band(in, c).band, Band::reject);
   in.foot_skate_cm_s = 0;
   in.kinematic_violations = {Reason{"joint_limit", 3.2, 2.9, "left_knee_joint (frame 3)"}};
   const BandVerdict v = assign_band(in, c);
-  EXPECT_EQ(v.band, 0);
+  EXPECT_EQ(v.band, Band::reject);
   ASSERT_FALSE(v.reasons.empty());
   EXPECT_EQ(v.reasons[0].code, "joint_limit");
   EXPECT_EQ(v.reasons[0].value, 3.2);
   in.kinematic_violations.clear();
   in.residual_g_mean = c.reject_max_residual_mean_g + 0.01;
-  EXPECT_EQ(assign_band(in, c).band, 0);
+  EXPECT_EQ(assign_band(in, c).band, Band::reject);
   in.residual_g_mean = 0;
   in.residual_g_window_peak = c.reject_max_residual_window_g + 0.01;
-  EXPECT_EQ(assign_band(in, c).band, 0);
+  EXPECT_EQ(assign_band(in, c).band, Band::reject);
   in.residual_g_window_peak = std::numeric_limits<double>::quiet_NaN();  // a NaN metric must never pass
   const BandVerdict nan = assign_band(in, c);
-  EXPECT_EQ(nan.band, 0);
+  EXPECT_EQ(nan.band, Band::reject);
   ASSERT_FALSE(nan.reasons.empty());
   EXPECT_EQ(nan.reasons[0].code, "residual_g_window_peak");
 }
@@ -74,9 +74,9 @@ TEST(Bands, OptionalAssistLimitForAandB) {
   in.survived = true;
   in.tracked_s = 10;
   in.assist_g_mean = 0.1;
-  EXPECT_EQ(assign_band(in, c).band, 3);
+  EXPECT_EQ(assign_band(in, c).band, Band::C);
   in.assist_g_mean = 0.01;
-  EXPECT_EQ(assign_band(in, c).band, 5);
+  EXPECT_EQ(assign_band(in, c).band, Band::A);
 }
 
 TEST(GateConfig, DefaultFileParsesAndUnknownFieldsFail) {
@@ -181,7 +181,7 @@ TEST(Gate, TakesAControllerFactoryAndHashesIt) {
   ASSERT_TRUE(r.ok());
   EXPECT_FALSE(r->survived);  // the gate ran the plugged controller, not the built-in tracker
   EXPECT_EQ(r->fall_reason, "fall_height");
-  EXPECT_EQ(r->validator_id, id.id.hex());
+  EXPECT_EQ(r->validator_id, id.id);
 }
 
 // A factory that throws on its `fail_at`-th make (1-based): Gate::create makes one for the validatorId,
@@ -231,11 +231,11 @@ TEST(Gate, StandingPassesWithBandA) {
   auto r = default_gate().run(feasible("stand", 3.0));
   ASSERT_TRUE(r.ok()) << r.error().detail;
   EXPECT_TRUE(r->survived);
-  EXPECT_EQ(r->band, 5) << (r->reasons.empty() ? "" : r->reasons[0].text());
+  EXPECT_EQ(r->band, Band::A) << (r->reasons.empty() ? "" : r->reasons[0].text());
   EXPECT_LT(r->mpjpe_mm, 10);
   EXPECT_DOUBLE_EQ(r->tracked_s, r->duration_s);
-  EXPECT_EQ(r->episode_hash, episode_hash(feasible("stand", 3.0)).hex());
-  EXPECT_EQ(r->validator_id, default_gate().validator_id().id.hex());
+  EXPECT_EQ(r->episode_hash, episode_hash(feasible("stand", 3.0)));
+  EXPECT_EQ(r->validator_id, default_gate().validator_id().id);
   const nlohmann::json j = to_json(*r);
   for (const char* k : {"survived", "tracked_s", "mpjpe_mm", "foot_skate_cm_s", "residual_g_mean", "residual_g_peak",
                         "assist_g_mean", "assist_g_peak", "band", "band_name", "reasons", "episode_hash",
@@ -276,7 +276,7 @@ TEST(Gate, AHugeOffsetIsRejectedNotPassedAsNull) {
   for (auto& f : m.frames) f.root_pos[0] += 1e300;
   auto r = default_gate().run(m);
   ASSERT_TRUE(r.ok()) << r.error().code;
-  EXPECT_EQ(r->band, 0);
+  EXPECT_EQ(r->band, Band::reject);
   EXPECT_FALSE(r->reasons.empty());
 }
 

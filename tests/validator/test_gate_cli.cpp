@@ -41,10 +41,10 @@ TEST_F(ValidateCli, JsonHasEveryFieldAndMatchesTheLibrary) {
   }
   auto lib = testing::default_gate().run(parse_motion_csv(write_motion_csv(stand), 30, MotionLimits{}).value());
   ASSERT_TRUE(lib.ok());
-  EXPECT_EQ(j.at("episode_hash"), lib->episode_hash);
-  EXPECT_EQ(j.at("validator_id"), lib->validator_id);
+  EXPECT_EQ(j.at("episode_hash"), lib->episode_hash.hex());
+  EXPECT_EQ(j.at("validator_id"), lib->validator_id.hex());
   EXPECT_EQ(j.at("mpjpe_mm").get<double>(), lib->mpjpe_mm);
-  EXPECT_EQ(j.at("band").get<int>(), lib->band);
+  EXPECT_EQ(j.at("band").get<int>(), band_number(lib->band));
   EXPECT_TRUE(j.at("survived").get<bool>());
 
   const CliRun pure = run(csv.string() + " --json --assist 0");

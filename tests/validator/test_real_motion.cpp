@@ -49,7 +49,7 @@ TEST(RealMotion, G1MovesWindowsPassAndTheirFakesAreCaught) {
     for (const Reason& x : r.reasons) why += x.text() + "; ";
     if (r.feasible) {
       EXPECT_TRUE(r.ran && r.survived) << r.name << ": " << why;
-      EXPECT_GE(r.band, 3) << r.name << ": " << why;
+      EXPECT_GE(r.band, Band::C) << r.name << ": " << why;
     } else {
       EXPECT_FALSE(r.accepted()) << r.name << " should be caught";
     }

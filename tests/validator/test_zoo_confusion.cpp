@@ -32,13 +32,13 @@ TEST(ZooConfusion, DefaultBudgetSeparatesFeasibleFromFakes) {
     for (const auto& s : r->reasons) why += (why.empty() ? "" : "; ") + s.text();
     std::printf("%-28s %-5s %-4s %6.2f %7.1f %6.2f %6.3f %6.3f %4d  %s\n", z.name.c_str(),
                 z.feasible ? "feas" : "fake", r->survived ? "yes" : "no", r->tracked_s, r->mpjpe_mm,
-                r->foot_skate_cm_s, r->residual_g_mean, r->assist_g_mean, r->band, why.c_str());
+                r->foot_skate_cm_s, r->residual_g_mean, r->assist_g_mean, band_number(r->band), why.c_str());
     if (z.feasible) {
-      const bool pass = r->survived && r->band >= 3;
+      const bool pass = r->survived && is_accepted(r->band);
       EXPECT_TRUE(pass) << z.name << " should pass: " << why;
       (pass ? tp : fn) += 1;
     } else {
-      const bool caught = !r->survived || r->band == 0;
+      const bool caught = !r->survived || r->band == Band::reject;
       EXPECT_TRUE(caught) << z.name << " should be caught";
       (caught ? tn : fp) += 1;
     }

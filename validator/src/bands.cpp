@@ -37,22 +37,23 @@ BandVerdict assign_band(const BandInput& in, const BandConfig& c) {
   BandVerdict v;
   v.reasons = reject_reasons(in, c);
   if (!v.reasons.empty()) {
-    v.band = 0;
+    v.band = Band::reject;
   } else if (!in.survived) {
-    v.band = in.tracked_s < c.reduced_max_tracked_s ? 1 : 2;
+    v.band = in.tracked_s < c.reduced_max_tracked_s ? Band::reduced : Band::low;
     v.reasons.push_back({"not_survived", in.tracked_s, c.reduced_max_tracked_s,
                          in.tracked_s < c.reduced_max_tracked_s ? "tracked less than the limit" : "tracked at least the limit"});
   } else if (auto gap_b = quality_gaps(in, c, 4); !gap_b.empty()) {
-    v.band = 3;
+    v.band = Band::C;
     v.reasons = gap_b;
   } else if (auto gap_a = quality_gaps(in, c, 5); !gap_a.empty()) {
-    v.band = 4;
+    v.band = Band::B;
     v.reasons = gap_a;
   } else {
-    v.band = 5;
+    v.band = Band::A;
   }
-  v.name = c.names[static_cast<std::size_t>(v.band)];
-  v.multiplier = c.multipliers[static_cast<std::size_t>(v.band)];
+  const auto index = static_cast<std::size_t>(band_number(v.band));
+  v.name = c.names[index];
+  v.multiplier = c.multipliers[index];
   return v;
 }
 

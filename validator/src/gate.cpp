@@ -166,8 +166,8 @@ Result<GateResult> Gate::run_unguarded(const Motion& motion, const GateOptions& 
     r.stage1.frame_residual_g.clear();
     r.stage1.frame_contacts.clear();
   }
-  r.episode_hash = episode_hash(motion).hex();
-  r.validator_id = validator_id(budget).id.hex();
+  r.episode_hash = episode_hash(motion);
+  r.validator_id = validator_id(budget).id;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -200,8 +200,8 @@ nlohmann::json metrics_json(const GateResult& r) {
           {"torque_excess_worst", r.stage2.torque_excess_worst},
           {"torque_excess_mean", r.stage2.torque_excess_mean},
           {"torque_excess_steps_over_5pct", r.stage2.torque_excess_steps_over_5pct},
-          {"episode_hash", r.episode_hash},
-          {"validator_id", r.validator_id},
+          {"episode_hash", r.episode_hash.hex()},
+          {"validator_id", r.validator_id.hex()},
           {"sim_seconds", r.sim_seconds}};
 }
 

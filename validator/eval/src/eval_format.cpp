@@ -82,7 +82,7 @@ std::string format_eval_rows(const std::vector<EvalRow>& rows) {
   for (const EvalRow& r : rows)
     o << printf_str("%-44s %-5s %-4s %6.2f %7.1f %6.2f %6.3f %6.3f %4d  %s\n", r.name.c_str(), r.feasible ? "feas" : "fake",
                     !r.ran ? "-" : r.survived ? "yes" : "no", r.tracked_s, r.mpjpe_mm, r.foot_skate_cm_s,
-                    r.residual_g_mean, r.assist_g_mean, r.band, reason_codes(r).c_str());
+                    r.residual_g_mean, r.assist_g_mean, band_number(r.band), reason_codes(r).c_str());
   return o.str();
 }
 

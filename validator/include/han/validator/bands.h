@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,19 @@
 #include "han/validator/reason.h"
 
 namespace han::validator {
+
+/// SPEC §5.4's bands, worst to best. The number is what the attestation's `uint8 band` and the JSON
+/// `band` carry; names and multipliers come from BandConfig (indexed by the number).
+enum class Band : std::uint8_t { reject = 0, reduced = 1, low = 2, C = 3, B = 4, A = 5 };
+
+/// The band's number, 0 (reject) … 5 (A).
+constexpr int band_number(Band b) { return static_cast<int>(b); }
+/// Accepted by the gate (SPEC §5.4: C or better earns rewards; below C the episode is stored, not paid).
+constexpr bool is_accepted(Band b) { return b >= Band::C; }
+/// Writes the band's number (so reports, tests and logs show what the attestation carries).
+inline std::ostream& operator<<(std::ostream& o, Band b) { return o << band_number(b); }
+/// JSON: the band's number.
+inline void to_json(nlohmann::json& j, Band b) { j = band_number(b); }
 
 struct BandConfig {
   double reject_min_tracked_s = 1.0;     ///< d below this: reject (spam)
@@ -41,7 +56,7 @@ struct BandInput {
 };
 
 struct BandVerdict {
-  int band = 0;                 ///< 0 reject … 5 A
+  Band band = Band::reject;
   std::string name;
   double multiplier = 0;
   std::vector<Reason> reasons;  ///< why not a higher band

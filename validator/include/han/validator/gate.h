@@ -68,13 +68,13 @@ struct GateResult {
   double residual_g_mean = 0, residual_g_peak = 0;
   double residual_g_window_peak = 0;  ///< max over stage1.residual_window_s windows of the mean
   double assist_budget = 0, assist_g_mean = 0, assist_g_peak = 0;
-  int band = 0;
+  Band band = Band::reject;
   std::string band_name;
   double multiplier = 0;
   std::vector<Reason> reasons;  ///< why not a higher band (empty for A)
   std::string fall_reason;
-  std::string episode_hash;   ///< 0x… keccak of the canonical bytes
-  std::string validator_id;   ///< 0x… for the budget actually used
+  Bytes32 episode_hash;       ///< keccak256 of the canonical motion bytes
+  Bytes32 validator_id;       ///< for the budget actually used
   double sim_seconds = 0;
   double wall_seconds = 0;    ///< not a metric: excluded from metrics_json
   Stage1Summary stage1;

@@ -63,7 +63,7 @@ struct EvalRow {
   bool ran = false;              ///< false: input_error (refused as input) or the gate returned an error
   std::string error_code;        ///< when !ran
   bool survived = false;
-  int band = 0;
+  Band band = Band::reject;
   std::string band_name;
   double tracked_s = 0, duration_s = 0;
   double mpjpe_mm = 0, foot_skate_cm_s = 0;
@@ -73,7 +73,7 @@ struct EvalRow {
   std::vector<Reason> checks;    ///< stage 1's worst value per kinematic check (GateResult::stage1.checks)
   double wall_s = 0;
   /// Accepted: survived at band ≥ 3 (C). A fake is caught when it is not accepted.
-  bool accepted() const { return ran && survived && band >= 3; }
+  bool accepted() const { return ran && survived && is_accepted(band); }
 };
 
 struct EvalRunOptions {
