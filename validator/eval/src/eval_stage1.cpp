@@ -17,7 +17,7 @@ std::vector<Reason> stage1_reject_reasons(const Stage1Result& s1, double duratio
   in.residual_g_mean = s1.residual_g_mean;
   in.residual_g_window_peak = s1.residual_g_window_peak;
   const BandVerdict v = assign_band(in, bands);
-  return v.band == 0 ? v.reasons : std::vector<Reason>{};
+  return v.band == Band::reject ? v.reasons : std::vector<Reason>{};
 }
 
 }  // namespace

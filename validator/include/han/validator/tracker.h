@@ -36,10 +36,11 @@ struct TrackerConfig {
   double balance_gain = 2;
   /// The assist's targets (reference CoM, its velocity, ω̄, residual wrench) are averaged over ± this
   /// many seconds: single-frame capture jitter in them would otherwise drive the assist. 0 = none.
-  double reference_smoothing_s = 0.05;
+  /// 0.1 s with the 1-cm dead band: docs/validator.md (G1 Moves assist).
+  double reference_smoothing_s = 0.1;
   /// No PD assist while the CoM is within this distance of the reference's (and the root within
   /// assist_deadband_rad of its orientation); beyond, the error minus the band drives the PD. 0 = none.
-  double assist_deadband_m = 0;
+  double assist_deadband_m = 0.01;  ///< 1 cm: CoM errors at the capture's noise level get no PD force
   double assist_deadband_rad = 0;
 };
 
