@@ -2,6 +2,7 @@
 // as input), rows independent of the job count, the confusion matrix, and the CLI's table, CSV and JSON.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "cli_run.h"
@@ -118,6 +119,44 @@ TEST_F(EvalFolder, RowsDoNotDependOnJobsAndTheConfusionMatrixCountsThem) {
   EXPECT_EQ(s.by_kind.at("floating").cases, 2);
   EXPECT_EQ(s.by_kind.at("floating").accepted, 0) << format_eval_rows(a);
   EXPECT_NE(format_eval_tables(s).find("confusion"), std::string::npos);
+}
+
+TEST_F(EvalFolder, StageOneAloneGivesItsRejectReasonsAndTheBandLimits) {
+  EvalLoadOptions o;
+  o.fakes = true;
+  auto cases = load_eval_cases(dir_.string(), testing::g1(), o);
+  ASSERT_TRUE(cases.ok());
+  const auto rows = run_eval_stage1(testing::default_gate(), *cases);
+  ASSERT_EQ(rows.size(), cases->size());
+  const auto code_in = [](const EvalRow& r, const std::string& code) {
+    for (const Reason& why : r.reasons)
+      if (why.code == code) return true;
+    return false;
+  };
+  for (const EvalRow& r : rows) {
+    if (r.kind == "real") {
+      EXPECT_TRUE(r.reasons.empty()) << r.name;
+      EXPECT_GT(r.duration_s, 1.9) << r.name;
+    }
+    if (r.kind == "sliding") {
+      EXPECT_TRUE(code_in(r, "foot_skate_cm_s")) << r.name << " φ " << r.foot_skate_cm_s;
+    }
+    if (r.kind == "knee_hyperextension") {
+      EXPECT_TRUE(code_in(r, "joint_limit")) << r.name;
+    }
+    if (r.kind == "nan") {
+      EXPECT_FALSE(r.ran) << r.name;
+    }
+  }
+  const BandConfig& bands = testing::default_gate().config().bands;
+  const std::string table = format_check_distributions(rows, bands);
+  char want[64];
+  std::snprintf(want, sizeof want, "residual_g_mean %.4g ", bands.reject_max_residual_mean_g);
+  EXPECT_NE(table.find(want), std::string::npos) << table;
+  std::snprintf(want, sizeof want, "foot_skate_cm_s %.4g ", bands.reject_max_skate_cm_s);
+  EXPECT_NE(table.find(want), std::string::npos) << table;
+  std::snprintf(want, sizeof want, "torque_window %.4g ", testing::default_gate().config().stage1.max_window_torque_ratio);
+  EXPECT_NE(table.find(want), std::string::npos) << table;
 }
 
 class EvalCli : public EvalFolder {
