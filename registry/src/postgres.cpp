@@ -263,7 +263,7 @@ void PgDb::begin(bool write) {
   guarded([&] {
     if (write) {
       txn_ = std::make_unique<pqxx::work>(*conn_);
-      txn_->exec("SELECT pg_advisory_xact_lock(" + std::to_string(kWriterLock) + ")");
+      txn_->exec(kWriterLockSql);
     } else {
       txn_ = std::make_unique<pqxx::transaction<pqxx::repeatable_read, pqxx::read_only>>(*conn_);
     }

@@ -1,12 +1,13 @@
 // Internal: the PostgreSQL backend of the storage seam (db.h), over libpqxx.
 //
 // Concurrency across processes: every write transaction first takes one transaction-scoped advisory lock
-// (kWriterLock), so writers of one database run one at a time whichever instance they come from — the
+// (kWriterLockSql), so writers of one registry run one at a time whichever instance they come from — the
 // same single-writer rule SQLite's BEGIN IMMEDIATE gives, now across machines. Writers run at READ
 // COMMITTED: each statement after the lock sees every earlier writer's commit. Readers run REPEATABLE
 // READ READ ONLY: one snapshot, never blocked by the writer. See docs/postgres.md for why.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,8 +20,13 @@
 
 namespace han::registry::sql {
 
-/// The advisory lock key every writer of a registry database holds for its transaction ("HANR").
-inline constexpr std::int64_t kWriterLock = 0x48414e52;
+/// The advisory lock every writer of a registry holds for its transaction: ("HANR", a hash of the schema
+/// the registry lives in). Advisory locks are per database already; the schema part lets registries in
+/// different schemas of one database (the tests' separate registries) write without waiting for each
+/// other. A hash collision only makes two schemas' writers queue together.
+inline constexpr std::int32_t kWriterLockClass = 0x48414e52;
+inline const std::string kWriterLockSql =
+    "SELECT pg_advisory_xact_lock(" + std::to_string(kWriterLockClass) + ", hashtext(coalesce(current_schema(), '')))";
 
 /// One statement parameter as libpq's text format (bytea as \x hex); nullopt is SQL NULL.
 struct PgParam {

@@ -4,6 +4,7 @@ han_add_gtest(registry_merkle_tests SOURCES test_merkle_vectors.cpp test_merkle_
 # The store, crash and CLI tests run twice: on SQLite files and on the PostgreSQL server that the
 # registry_pg fixture starts (pg_server.sh; the tests fail, never skip, when it cannot start).
 set(HAN_PG_STATE_DIR ${CMAKE_CURRENT_BINARY_DIR}/pg)
+set(HAN_PG_STATE_DIR ${HAN_PG_STATE_DIR} PARENT_SCOPE)  # tests/node's multi-instance test uses the same server
 add_test(NAME registry_pg_start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pg_server.sh start ${HAN_PG_STATE_DIR})
 add_test(NAME registry_pg_stop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pg_server.sh stop ${HAN_PG_STATE_DIR})
 set_tests_properties(registry_pg_start PROPERTIES FIXTURES_SETUP registry_pg LABELS "fast;postgres" TIMEOUT 120)
@@ -19,9 +20,9 @@ function(han_add_both_backends target)
     set(B_LABELS fast)
   endif()
   # gtest_discover_tests splits list-valued properties: one label, one variable (selecting the backend).
-  # RUN_SERIAL: every registry on the server shares one advisory writer lock, so tests would delay each other.
+  # Each test's registry is its own schema with its own advisory writer lock: they run in parallel.
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX pg. TEST_LIST ${target}_pg_cases
-                       PROPERTIES LABELS ${B_LABELS} TIMEOUT ${B_TIMEOUT} FIXTURES_REQUIRED registry_pg RUN_SERIAL TRUE
+                       PROPERTIES LABELS ${B_LABELS} TIMEOUT ${B_TIMEOUT} FIXTURES_REQUIRED registry_pg
                                   ENVIRONMENT "HAN_PG_STATE_DIR=${HAN_PG_STATE_DIR}")
 endfunction()
 

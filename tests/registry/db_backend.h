@@ -80,7 +80,8 @@ class ForeignWriter {
   explicit ForeignWriter(const std::string& location) {
     if (location.starts_with("postgresql://")) {
       pg_ = std::make_unique<pqxx::connection>(location);
-      pqxx::nontransaction(*pg_).exec("SELECT pg_advisory_lock(" + std::to_string(0x48414e52) + ")");
+      // The registry's writer lock (registry/src/postgres.h), held at session level until destroyed.
+      pqxx::nontransaction(*pg_).exec("SELECT pg_advisory_lock(" + std::to_string(0x48414e52) + ", hashtext(coalesce(current_schema(), '')))");
     } else {
       sqlite3_open(location.c_str(), &lite_);
       if (sqlite3_exec(lite_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK) {

@@ -81,3 +81,14 @@ TEST(Concurrency, BusyBeyondTheBoundIsAnError) {
   other.reset();
   EXPECT_TRUE(reserve_and_accept(*a, make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge)).ok());
 }
+
+// The writer lock is per registry: a writer holding another registry's lock (another SQLite file; on
+// PostgreSQL another schema of the same database) never makes this one wait.
+TEST(Concurrency, AnotherRegistrysWriterDoesNotBlock) {
+  TempDir dir;
+  const RegistryConfig cfg = test_config();
+  auto a = Registry::open(db_in(dir, "a.db"), cfg, {50, false}).value();
+  (void)Registry::open(db_in(dir, "b.db"), cfg, {50, false}).value();  // b exists (its schema, its tables)
+  ForeignWriter other(db_in(dir, "b.db"));
+  EXPECT_TRUE(reserve_and_accept(*a, make_request(1, key_from_seed("o"), cfg.domain, key_from_seed("c").address(), kTge)).ok());
+}
