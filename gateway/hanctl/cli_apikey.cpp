@@ -13,8 +13,11 @@ namespace hanctl {
 
 namespace {
 
+// The keys live in the registry: with `serve --db URI`, the instances' shared database.
+constexpr const char* kDbHelp = "Registry database: the postgresql:// URI the instances serve (default: the SQLite file in DIR)";
+
 struct ApiKeyOptions {
-  std::string data_dir, config, role, id;
+  std::string data_dir, config, role, id, db;
 };
 
 std::optional<han::registry::Role> parse_role(const std::string& s) {
@@ -37,7 +40,7 @@ std::string random_hex(std::size_t bytes) {
 han::gateway::GatewayHandle open(const ApiKeyOptions& o) {
   auto config = han::gateway::load_gateway_config(o.config);
   if (!config) throw ExitError{2, describe(config.error())};
-  auto gw = han::gateway::open_gateway(o.data_dir, *config);
+  auto gw = han::gateway::open_gateway(o.data_dir, *config, false, o.db);
   if (!gw) throw ExitError{2, describe(gw.error())};
   for (const auto& note : gw->notes) std::cerr << "apikey: " << note << "\n";
   return std::move(*gw);
@@ -81,11 +84,13 @@ void register_apikey_commands(CLI::App& app) {
   c->add_option("--role", opts->role, "ingest | indexer | auditor | admin")->required();
   c->add_option("--id", opts->id, "A name for the key (default: random)");
   c->add_option("--config", opts->config, "Gateway config (TOML; default config/gateway.toml)");
+  c->add_option("--db", opts->db, kDbHelp);
   c->callback([opts] { create(*opts); });
   auto* r = group->add_subcommand("revoke", "Revoke a key by its id");
   r->add_option("--data-dir", opts->data_dir, "The gateway's data folder")->required();
   r->add_option("--id", opts->id, "The key's id")->required();
   r->add_option("--config", opts->config, "Gateway config (TOML; default config/gateway.toml)");
+  r->add_option("--db", opts->db, kDbHelp);
   r->callback([opts] { revoke(*opts); });
 }
 

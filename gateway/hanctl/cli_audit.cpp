@@ -61,7 +61,7 @@ void print(const han::chain::AuditReport& r, bool as_json) {
 void run_audit(const AuditCli& o) {
   if (o.rpc.empty() != o.registry.empty()) throw ExitError{2, "--rpc and --registry go together"};
   han::chain::AuditOptions opts;
-  if (o.db.empty() == o.gateway.empty()) throw ExitError{2, "give --db FILE or --gateway URL"};
+  if (o.db.empty() == o.gateway.empty()) throw ExitError{2, "give --db FILE|URI or --gateway URL"};
   opts.db_path = o.db;
   opts.gateway_url = o.gateway;
   opts.oracles = parse_address_list(o.oracles, "--oracles");
@@ -93,7 +93,7 @@ void run_audit(const AuditCli& o) {
 void register_audit_commands(CLI::App& app) {
   auto o = std::make_shared<AuditCli>();
   auto* cmd = app.add_subcommand("audit", "Reconcile a registry with the oracle set and the on-chain anchors");
-  cmd->add_option("--db", o->db, "Registry database file");
+  cmd->add_option("--db", o->db, "Registry database file or postgresql:// URI");
   cmd->add_option("--gateway", o->gateway, "A running gateway (http://HOST:PORT): entries and checkpoints over HTTP");
   cmd->add_option("--rpc", o->rpc, "JSON-RPC URL of the chain node (with --registry)");
   cmd->add_option("--registry", o->registry, "ProofRegistry address (0x…)");

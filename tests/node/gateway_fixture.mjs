@@ -26,19 +26,21 @@ export function csvFrames(csv, frames) {
   return csv.split("\n").filter((l) => l.trim()).slice(0, frames).join("\n") + "\n";
 }
 
-/// `prepare(dataDir)` runs first (e.g. to put an oracle keystore in place); `dataDir` reuses a folder.
-export async function startGateway(hanctl, { env = {}, roles = ["ingest", "admin"], prepare, dataDir: reuse } = {}) {
+/// `prepare(dataDir)` runs first (e.g. to put an oracle keystore in place); `dataDir` reuses a folder; `db` is
+/// a postgresql:// URI for `apikey create` and `serve --db` (instances sharing one registry).
+export async function startGateway(hanctl, { env = {}, roles = ["ingest", "admin"], prepare, dataDir: reuse, db: dbUri } = {}) {
   const dataDir = reuse ?? fs.mkdtempSync(path.join(os.tmpdir(), "han_e2e_"));
   if (prepare) await prepare(dataDir);
   const fullEnv = { ...process.env, ...env };
+  const dbArgs = dbUri ? ["--db", dbUri] : [];
   const keys = {}, keyList = [];  // keys: the first key of each role; keyList: every key, in order
   for (const role of roles) {
-    const out = execFileSync(hanctl, ["apikey", "create", "--data-dir", dataDir, "--role", role], { env: fullEnv, stdio: ["ignore", "pipe", "pipe"] });
+    const out = execFileSync(hanctl, ["apikey", "create", "--data-dir", dataDir, "--role", role, ...dbArgs], { env: fullEnv, stdio: ["ignore", "pipe", "pipe"] });
     const key = out.toString().trim();
     keys[role] ??= key;
     keyList.push({ role, key });
   }
-  const proc = spawn(hanctl, ["serve", "--data-dir", dataDir, "--listen", "127.0.0.1:0"], { env: fullEnv, stdio: ["ignore", "pipe", "pipe"] });
+  const proc = spawn(hanctl, ["serve", "--data-dir", dataDir, "--listen", "127.0.0.1:0", ...dbArgs], { env: fullEnv, stdio: ["ignore", "pipe", "pipe"] });
   let stderr = "", stdout = "";
   proc.stdout.on("data", (d) => { stdout += d; if (stdout.length > 1 << 20) stdout = stdout.slice(-65536); });
   proc.stderr.on("data", (d) => { stderr += d; if (stderr.length > 1 << 20) stderr = stderr.slice(-65536); });
@@ -54,10 +56,11 @@ export async function startGateway(hanctl, { env = {}, roles = ["ingest", "admin
     });
     proc.on("exit", () => { clearTimeout(timer); reject(new Error(`serve exited early:\n${stderr}`)); });
   });
-  const db = path.join(dataDir, "han-gateway", "registry.db");
+  const db = dbUri ?? path.join(dataDir, "han-gateway", "registry.db");
   return {
     base, oracle, keys, keyList, dataDir, db, pid: proc.pid,
     stderr: () => stderr,
+    exited,
     stdout: () => stdout,
     /// SIGTERM, then the exit status; the data dir is removed unless `keep`.
     async stop({ keep = false } = {}) {
@@ -102,4 +105,28 @@ export function rootFromInclusion(index, size, leafHashHex, proofHex) {
   }
   if (sn !== 0n) throw new Error("proof too short");
   return "0x" + r.toString("hex");
+}
+
+/// RFC 9162 §2.1.4.2, written from the RFC alone: the [old root, new root] a consistency proof from size1 to
+/// size2 (0 < size1 < size2) leads to, starting from the trusted old root.
+export function rootsFromConsistency(size1, size2, root1Hex, proofHex) {
+  if (!(size1 > 0 && size1 < size2) || proofHex.length === 0) throw new Error("not a consistency proof");
+  const path = proofHex.map(hex);
+  if ((size1 & (size1 - 1)) === 0) path.unshift(hex(root1Hex));
+  let fn = BigInt(size1 - 1), sn = BigInt(size2 - 1);
+  while ((fn & 1n) === 1n) { fn >>= 1n; sn >>= 1n; }
+  let fr = path[0], sr = path[0];
+  for (const c of path.slice(1)) {
+    if (sn === 0n) throw new Error("proof too long");
+    if ((fn & 1n) === 1n || fn === sn) {
+      fr = sha256(Buffer.from([1]), c, fr);
+      sr = sha256(Buffer.from([1]), c, sr);
+      if ((fn & 1n) === 0n) while ((fn & 1n) === 0n && fn !== 0n) { fn >>= 1n; sn >>= 1n; }
+    } else {
+      sr = sha256(Buffer.from([1]), sr, c);
+    }
+    fn >>= 1n; sn >>= 1n;
+  }
+  if (sn !== 0n) throw new Error("proof too short");
+  return ["0x" + fr.toString("hex"), "0x" + sr.toString("hex")];
 }
