@@ -113,6 +113,16 @@ function refusedStarts(sameKey) {
         "a refused instance changes none of the pinned values");
 }
 
+// An idempotent request to a live instance, again once when a pooled keep-alive connection was closed by the
+// server's idle timeout just as it was reused (what any HTTP client does for a GET).
+async function ask(base, method, route, opts) {
+  try {
+    return await call(base, method, route, opts);
+  } catch {
+    return call(base, method, route, opts);
+  }
+}
+
 // One POST; status 0 when the connection failed (the instance was killed under it).
 async function post(base, body, key) {
   try {
@@ -176,7 +186,7 @@ async function submitAll(bodies, key) {
 async function finalCheckpoints(adminKey) {
   const out = [];
   for (const i of [0, 1]) {
-    const r = await call(gws[i].base, "POST", "/v1/log/checkpoint", { key: adminKey });
+    const r = await ask(gws[i].base, "POST", "/v1/log/checkpoint", { key: adminKey });
     check(r.status === 200 || r.status === 201, `POST /v1/log/checkpoint on instance ${i} (${r.status} ${r.text.slice(0, 200)})`);
     out.push({ instance: i, ...r.body });
   }
@@ -240,14 +250,14 @@ async function checkApi(hashes, answers, final) {
   for (const i of [0, 1]) {
     const entries = [];
     for (let start = 0; start < EPISODES; start += 1000) {
-      entries.push(...(await call(gws[i].base, "GET", `/v1/log/entries?start=${start}&count=1000`)).body.entries);
+      entries.push(...(await ask(gws[i].base, "GET", `/v1/log/entries?start=${start}&count=1000`)).body.entries);
     }
     const lost = answers.flat().filter((a) => isAck(a) && entries[a.body.logIndex]?.digest !== a.body.digest);
     check(entries.length === EPISODES && lost.length === 0, `instance ${i}: every acknowledged attestation is in the log (${lost.length} missing)`);
   }
   let bad = 0;
   for (const [e, h] of hashes.entries()) {
-    const r = await call(gws[e % 2].base, "GET", `/v1/attestations/${h}`);
+    const r = await ask(gws[e % 2].base, "GET", `/v1/attestations/${h}`);
     const p = r.body?.inclusionProof;
     const ok = r.status === 200 && signerOf(r.body.typedData, r.body.signatures[0]) === first.oracle && r.body.signatures.length === 1 &&
       p.tree_size === EPISODES && p.root === final[0].rootHash && p.leaf_hash === leafHashOf(r.body.digest) &&
@@ -275,7 +285,7 @@ async function checkCheckpoints(samples) {
   for (let k = 0; k + 1 < sizes.length; k++) {
     const a = bySize.get(sizes[k]), b = bySize.get(sizes[k + 1]);
     const from = [0, 1].find((i) => i !== a.instance) ?? 0;
-    const p = (await call(gws[from].base, "GET", `/v1/log/proof/consistency?from=${a.treeSize}&to=${b.treeSize}`)).body;
+    const p = (await ask(gws[from].base, "GET", `/v1/log/proof/consistency?from=${a.treeSize}&to=${b.treeSize}`)).body;
     const [r1, r2] = rootsFromConsistency(a.treeSize, b.treeSize, a.rootHash, p.proof);
     check(r1 === a.rootHash && r2 === b.rootHash, `checkpoints ${a.treeSize} (instance ${a.instance}) → ${b.treeSize} (instance ${b.instance}) are consistent`);
     if (k % 10 === 0 || k + 2 === sizes.length) verifyWithHanctl(p, a, b);
@@ -329,10 +339,10 @@ async function checkApiKeyRevoke() {
   const key = made.stdout.toString().trim();
   check(made.status === 0 && key.startsWith("han_"), `hanctl apikey create --db URI (${made.stderr})`);
   const who = "/v1/eligibility/" + Wallet.createRandom().address;
-  const before = await call(gws[0].base, "GET", who, { key });
+  const before = await ask(gws[0].base, "GET", who, { key });
   check(before.status === 200, `the key made through instance 1's data dir works on instance 0 (${before.status})`);
   const revoked = hanctlRun(["apikey", "revoke", "--data-dir", gws[0].dataDir, "--db", db, "--id", "shared-auditor"]);
   check(revoked.status === 0, `hanctl apikey revoke --db URI (${revoked.stderr})`);
-  const after = await call(gws[1].base, "GET", who, { key });
+  const after = await ask(gws[1].base, "GET", who, { key });
   check(after.status === 401, `the revoked key is refused by instance 1 (${after.status})`);
 }
