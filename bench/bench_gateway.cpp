@@ -1,6 +1,9 @@
 // bench_gateway: episodes/s through HTTP (the real server, pipeline, gate, registry, signer on a socket)
 // beside the gate-only rate on the same machine with the same number of workers, then GET req/s for reads.
-//   ./build/bench/bench_gateway [EPISODES=8] [WORKERS=cores] [FRAMES=90]
+//   ./build/bench/bench_gateway [EPISODES=8] [WORKERS=cores] [FRAMES=90] [--db postgresql://URI [--instances N]]
+// With --db, N gateway instances (each its own data dir holding the same oracle key, its own registry
+// connection, gate workers and HTTP server; in this process) share one PostgreSQL database, which must start
+// empty; the WORKERS are split between them, and the episodes go round-robin to the instances.
 #include <unistd.h>
 
 #include <atomic>
@@ -60,28 +63,106 @@ double parallel(unsigned threads, std::size_t jobs, F job) {
 
 std::uint64_t now_s() { return static_cast<std::uint64_t>(std::time(nullptr)); }
 
+struct Options {
+  std::size_t episodes = 8, frames = 90;
+  unsigned workers = std::max(1u, std::thread::hardware_concurrency()), instances = 1;
+  std::string db;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--db" && i + 1 < argc) {
+      o.db = argv[++i];
+    } else if (a == "--instances" && i + 1 < argc) {
+      o.instances = static_cast<unsigned>(std::stoul(argv[++i]));
+    } else {
+      positional.push_back(a);
+    }
+  }
+  if (positional.size() > 0) o.episodes = std::stoul(positional[0]);
+  if (positional.size() > 1) o.workers = static_cast<unsigned>(std::stoul(positional[1]));
+  if (positional.size() > 2) o.frames = std::stoul(positional[2]);
+  return o;
+}
+
+// The first instance's data dir gets the development oracle key; the others a copy of it (one key, as
+// several instances on one database must have).
+void copy_oracle_key(const std::filesystem::path& from, const std::filesystem::path& to) {
+  namespace fs = std::filesystem;
+  fs::create_directories(to / "han-gateway");
+  fs::permissions(to / "han-gateway", fs::perms::owner_all, fs::perm_options::replace);
+  for (const char* f : {"oracle.keystore.json", "oracle.password"}) {
+    fs::copy_file(from / "han-gateway" / f, to / "han-gateway" / f, fs::copy_options::overwrite_existing);
+    fs::permissions(to / "han-gateway" / f, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
+  }
+}
+
+struct Instance {
+  gw::GatewayHandle handle;
+  std::unique_ptr<gw::http::Server> server;
+};
+
+gw::http::ServerDeps deps_of(const gw::GatewayConfig& config, const gw::GatewayHandle& h) {
+  gw::http::ServerDeps deps;
+  deps.config = config.server;
+  deps.registry = h.registry.get();
+  deps.gate = h.gate.get();
+  const gw::Pipeline& p = *h.pipeline;
+  deps.episodes.submit_episode = [&p](const json& j) { return p.submit_episode(j); };
+  deps.episodes.attestation = [&p](std::string_view hash) { return p.attestation(hash); };
+  deps.episodes.latest_checkpoint = [&p] { return p.latest_checkpoint(); };
+  deps.episodes.make_checkpoint = [&p] { return p.make_checkpoint(); };
+  return deps;
+}
+
+// `o.instances` gateways on one database (the SQLite file of the first data dir, or o.db), each serving.
+std::vector<Instance> start_instances(const Options& o, gw::GatewayConfig config, const std::filesystem::path& dir) {
+  config.server.validator_workers = std::max(1u, (o.workers + o.instances - 1) / o.instances);
+  std::vector<Instance> out;
+  for (unsigned k = 0; k < o.instances; ++k) {
+    const auto data_dir = dir / ("gw" + std::to_string(k));
+    if (k > 0) copy_oracle_key(dir / "gw0", data_dir);
+    auto handle = gw::open_gateway(data_dir.string(), config, false, o.db);
+    if (!handle) {
+      std::fprintf(stderr, "open_gateway: %s: %s\n", handle.error().code.c_str(), handle.error().detail.c_str());
+      std::exit(2);
+    }
+    auto server = gw::http::Server::start(deps_of(config, *handle));
+    if (!server) {
+      std::fprintf(stderr, "server: %s\n", server.error().detail.c_str());
+      std::exit(2);
+    }
+    out.push_back({std::move(*handle), std::move(*server)});
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::size_t episodes = argc > 1 ? std::stoul(argv[1]) : 8;
-  const unsigned workers = argc > 2 ? std::stoul(argv[2]) : std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t frames = argc > 3 ? std::stoul(argv[3]) : 90;
+  const Options o = parse_options(argc, argv);
+  if (o.instances < 1 || (o.instances > 1 && o.db.empty())) {
+    std::fprintf(stderr, "bench_gateway: --instances N > 1 needs --db postgresql://URI (one SQLite file, one instance)\n");
+    return 2;
+  }
+  const std::size_t episodes = o.episodes;
+  const unsigned workers = o.workers;
   const auto dir = std::filesystem::temp_directory_path() / ("han_bench_gateway_" + std::to_string(::getpid()));
   auto config = gw::load_gateway_config().value();
   config.server.listen = "127.0.0.1:0";
-  config.server.validator_workers = workers;
   config.server.queue_capacity = static_cast<unsigned>(episodes + 8);
   config.server.queue_per_key = static_cast<unsigned>(episodes + 8);
   config.server.rate_per_s = 1e9;
   config.server.rate_burst = 1000000;
-  auto handle = gw::open_gateway(dir.string(), config);
-  if (!handle) {
-    std::fprintf(stderr, "open_gateway: %s\n", handle.error().detail.c_str());
-    return 2;
-  }
-  const auto csvs = motions(episodes, frames);
-  std::printf("bench_gateway: %zu distinct %zu-frame walks, %u workers, %u cores\n", episodes, frames, workers,
-              std::thread::hardware_concurrency());
+  auto instances = start_instances(o, config, dir);
+  const gw::GatewayHandle* handle = &instances[0].handle;
+  const auto csvs = motions(episodes, o.frames);
+  std::printf("bench_gateway: %zu distinct %zu-frame walks, %u workers, %u cores, %u instance(s) on %s\n", episodes,
+              o.frames, workers, std::thread::hardware_concurrency(), o.instances,
+              o.db.empty() ? "SQLite" : "PostgreSQL");
 
   // 1. The gate alone on the same motions and threads.
   han::validator::MotionLimits limits;
@@ -92,17 +173,8 @@ int main(int argc, char** argv) {
   const double gate_s = parallel(workers, episodes, [&](std::size_t i) { (void)handle->gate->run(parsed[i], opts); });
   std::printf("gate only:     %7.3f episodes/s (%.2f s)\n", episodes / gate_s, gate_s);
 
-  // 2. The same work through HTTP: bind a device, submit signed episodes from `workers` clients.
-  gw::http::ServerDeps deps;
-  deps.config = config.server;
-  deps.registry = handle->registry.get();
-  deps.gate = handle->gate.get();
-  const gw::Pipeline& p = *handle->pipeline;
-  deps.episodes.submit_episode = [&p](const json& j) { return p.submit_episode(j); };
-  deps.episodes.attestation = [&p](std::string_view h) { return p.attestation(h); };
-  deps.episodes.latest_checkpoint = [&p] { return p.latest_checkpoint(); };
-  deps.episodes.make_checkpoint = [&p] { return p.make_checkpoint(); };
-  auto server = gw::http::Server::start(std::move(deps)).value();
+  // 2. The same work through HTTP: bind a device, submit signed episodes from `workers` clients, round-robin
+  // over the instances.
   const std::string key = "bench-ingest-key-0123456789abcdef";
   (void)handle->registry->add_api_key("bench", han::registry::Role::admin, key, now_s());
   const auto domain = handle->registry->config().domain;
@@ -120,13 +192,14 @@ int main(int argc, char** argv) {
                           {"scores", {{"V1", 0.9}, {"V2", 0.8}, {"V3", 0.7}}}, {"diversity", 0.5}}.dump());
   }
   std::atomic<int> created{0};
-  const double http_s = parallel(workers, episodes, [&](std::size_t i) {
-    han::test::HttpClient c("127.0.0.1", server->port());
+  const double http_s = parallel(std::max(workers, o.instances), episodes, [&](std::size_t i) {
+    han::test::HttpClient c("127.0.0.1", instances[i % instances.size()].server->port());
     if (c.post("/v1/episodes", bodies[i], key).status == 201) ++created;
   });
   std::printf("through HTTP:  %7.3f episodes/s (%.2f s, %d of %zu answered 201) = %.2f x gate only\n", episodes / http_s,
               http_s, created.load(), episodes, gate_s / http_s);
-
+  const auto* server = instances[0].server.get();
+  const gw::Pipeline& p = *handle->pipeline;
   // 3. Reads: attestations (with a proof) and the checkpoint, from 4 keep-alive clients.
   (void)p.make_checkpoint();
   const std::size_t reads = 4000;
@@ -146,7 +219,8 @@ int main(int argc, char** argv) {
     for (auto& t : clients) t.join();
     std::printf("GET %-24s %8.0f req/s (4 clients, keep-alive)\n", what, reads / since(t0));
   }
-  server->shutdown();
+  for (auto& in : instances) in.server->shutdown();
+  instances.clear();
   std::filesystem::remove_all(dir);
   return 0;
 }

@@ -1,7 +1,10 @@
 // Registry throughput: accepted-episode appends per second (durable, then bulk) and inclusion /
 // consistency proof times at N leaves (default 1 000 000).
 //
-//   bench_registry [N] [--db PATH|postgresql://URI] [--keep]
+//   bench_registry [N] [--db PATH|postgresql://URI] [--keep] [--writers W]
+//
+// --writers W then measures durable appends from 1, 2, …, W concurrent writers (threads, each with its own
+// connection, as W gateway instances would be; 600 appends per step), all on the one log.
 //
 // The bulk phase opens the database with synchronous=OFF (PostgreSQL: synchronous_commit=off; the
 // durable phase shows the fsync cost); a PostgreSQL database must start empty (a fresh createdb);
@@ -11,6 +14,8 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "han/eip712/hash.h"
 #include "han/eip712/oracle_types.h"
@@ -65,6 +70,33 @@ bool append_range(Registry& reg, std::uint64_t begin, std::uint64_t end, const S
   return true;
 }
 
+// `writers` threads, each its own durable Registry on `path`, append [begin, begin + count) between them.
+bool concurrent_appends(const std::string& path, unsigned writers, std::uint64_t begin, std::uint64_t count,
+                        const Signature& sig, const Address& who) {
+  std::vector<std::unique_ptr<Registry>> regs;
+  for (unsigned w = 0; w < writers; ++w) {
+    auto r = Registry::open(path, config(), {5000, true});
+    if (!r) return false;
+    regs.push_back(std::move(*r));
+  }
+  std::vector<char> ok(writers, 0);
+  const auto t0 = Clock::now();
+  std::vector<std::thread> threads;
+  for (unsigned w = 0; w < writers; ++w) {
+    threads.emplace_back([&, w] {
+      ok[w] = append_range(*regs[w], begin + count * w / writers, begin + count * (w + 1) / writers, sig, who);
+    });
+  }
+  for (auto& t : threads) t.join();
+  const double s = seconds_since(t0);
+  std::printf("durable appends, %u concurrent writer(s): %llu in %.2f s = %.0f appends/s\n", writers,
+              static_cast<unsigned long long>(count), s, count / s);
+  for (char c : ok) {
+    if (!c) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,12 +104,15 @@ int main(int argc, char** argv) {
   std::uint64_t n = 1'000'000;
   std::string path = (std::filesystem::temp_directory_path() / "han_bench_registry.db").string();
   bool keep = false;
+  unsigned max_writers = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--db" && i + 1 < argc) {
       path = argv[++i];
     } else if (a == "--keep") {
       keep = true;
+    } else if (a == "--writers" && i + 1 < argc) {
+      max_writers = static_cast<unsigned>(std::stoul(argv[++i]));
     } else {
       n = std::stoull(a);
     }
@@ -140,6 +175,10 @@ int main(int argc, char** argv) {
   for (int i = 0; i < kProofs; ++i) (void)reg->log_root(1 + rng() % n).value();
   std::printf("root at a random past size: %.1f us each\n", seconds_since(t1) / kProofs * 1e6);
   reg.reset();
+  constexpr std::uint64_t kWriterAppends = 600;
+  for (unsigned w = 1; w <= max_writers; ++w) {
+    if (!concurrent_appends(path, w, n + (w - 1) * kWriterAppends, kWriterAppends, sig, who)) return 1;
+  }
   if (!keep && !postgres) {
     for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
   }

@@ -35,9 +35,9 @@ port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0));
 
 as_server "$bindir/initdb" -D "$dir/data" -U postgres --auth=trust --locale=C -E UTF8 --no-sync >"$dir/initdb.log" 2>&1 ||
   { cat "$dir/initdb.log" >&2; exit 1; }
-# The tests kill clients, never this server: fsync off only spares the shared disk.
+# The tests kill clients, never this server: fsync off only spares the shared disk (HAN_PG_FSYNC=on for benchmarks).
 as_server "$bindir/pg_ctl" -D "$dir/data" -l "$dir/server.log" -w -t 60 \
-  -o "-k $dir -p $port -c listen_addresses='' -c fsync=off -c max_connections=200" start >/dev/null ||
+  -o "-k $dir -p $port -c listen_addresses='' -c fsync=${HAN_PG_FSYNC:-off} -c max_connections=200" start >/dev/null ||
   { cat "$dir/server.log" >&2; exit 1; }
 as_server "$bindir/psql" -q -h "$dir" -p "$port" -U postgres -d postgres -c "CREATE DATABASE han_test" ||
   { cat "$dir/server.log" >&2; exit 1; }
