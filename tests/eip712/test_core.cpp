@@ -3,9 +3,38 @@
 #include "han/eip712/bytes.h"
 #include "han/eip712/hash.h"
 #include "han/eip712/secp256k1.h"
+#include "han/eip712/result.h"
 #include "han/eip712/uint256.h"
 
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
 using namespace han;
+
+namespace {
+Result<std::vector<std::string>> three_words() { return std::vector<std::string>{"alpha", "beta", "gamma"}; }
+}  // namespace
+
+// A temporary Result hands its value out by value: a reference into it would dangle once the full
+// expression ends (`for (x : f().value())` was a stack-use-after-scope under ASan).
+TEST(Result, ATemporaryGivesItsValueByValue) {
+  using R = Result<std::vector<std::string>>;
+  static_assert(std::is_same_v<decltype(std::declval<R>().value()), std::vector<std::string>>);
+  static_assert(std::is_same_v<decltype(*std::declval<R>()), std::vector<std::string>>);
+  static_assert(std::is_same_v<decltype(std::declval<R>().error()), Error>);
+  static_assert(std::is_same_v<decltype(std::declval<R&>().value()), std::vector<std::string>&>);
+  static_assert(std::is_same_v<decltype(std::declval<const R&>().value()), const std::vector<std::string>&>);
+  std::string joined;
+  for (const auto& w : three_words().value()) joined += w;  // under ASan this read freed stack before
+  const auto& kept = *three_words();                           // lifetime-extended prvalue, not a dangling ref
+  EXPECT_EQ(joined, "alphabetagamma");
+  EXPECT_EQ(kept.at(2), "gamma");
+  R failed = make_error("bad", "detail", "field");
+  EXPECT_THROW((void)std::move(failed).value(), BadResultAccess);
+  EXPECT_EQ(R(make_error("bad", "detail", "field")).error().field, "field");
+}
 
 TEST(Hex, RoundTripAndStrictness) {
   EXPECT_EQ(to_hex(*from_hex("0x00ffA0")), "0x00ffa0");

@@ -35,13 +35,20 @@ class [[nodiscard]] Result {
 
   const T& value() const& { check(); return std::get<0>(v_); }
   T& value() & { check(); return std::get<0>(v_); }
-  T&& value() && { check(); return std::get<0>(std::move(v_)); }
+  // On a temporary Result the value is moved out, not referenced: `for (auto& x : f().value())` and
+  // `const auto& v = *f();` would otherwise hold a reference into a Result destroyed at the end of the
+  // full expression (stack-use-after-scope; ASan found one in a registry test).
+  T value() && { check(); return std::get<0>(std::move(v_)); }
+  T value() const&& = delete;
   const T& operator*() const& { return value(); }
   T& operator*() & { return value(); }
+  T operator*() && { return std::move(*this).value(); }
+  T operator*() const&& = delete;
   const T* operator->() const { return &value(); }
   T* operator->() { return &value(); }
 
-  const Error& error() const { return std::get<1>(v_); }
+  const Error& error() const& { return std::get<1>(v_); }
+  Error error() && { return std::get<1>(std::move(v_)); }
 
  private:
   void check() const {
