@@ -32,6 +32,11 @@ if(HAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# GCC documents that -fsanitize makes -Wmaybe-uninitialized report false positives (here: inside <regex> and
+# <functional> in a unity build at -O1); the normal build keeps the warning as an error.
+if((HAN_SANITIZE OR HAN_SANITIZE_THREAD) AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SECP256K1 REQUIRED IMPORTED_TARGET libsecp256k1)

@@ -8,7 +8,7 @@ namespace han::gateway {
 
 namespace {
 
-Error invalid(const std::string& name, const std::string& why) {
+Error invalid_config(const std::string& name, const std::string& why) {
   return make_error("config_invalid", name + ": " + why, name);
 }
 
@@ -17,73 +17,73 @@ bool near_one(double sum) { return std::fabs(sum - 1.0) <= 1e-9; }
 Status check_quality(const QualityConfig& q) {
   double sum = 0;
   for (const auto& [k, w] : q.score_weights) {
-    if (!(w >= 0 && w <= 1)) return invalid("quality.score_weights." + k, "must be in [0, 1]");
+    if (!(w >= 0 && w <= 1)) return invalid_config("quality.score_weights." + k, "must be in [0, 1]");
     sum += w;
   }
-  if (q.score_weights.empty() || !near_one(sum)) return invalid("quality.score_weights", "weights must sum to 1");
+  if (q.score_weights.empty() || !near_one(sum)) return invalid_config("quality.score_weights", "weights must sum to 1");
   if (q.lambda0 < 0 || q.lambda1 < 0 || q.lambda2 < 0 || !near_one(q.lambda0 + q.lambda1 + q.lambda2)) {
-    return invalid("quality.lambda0", "lambda0 + lambda1 + lambda2 must be 1, each ≥ 0");
+    return invalid_config("quality.lambda0", "lambda0 + lambda1 + lambda2 must be 1, each ≥ 0");
   }
-  if (!(q.novelty_alpha > 0)) return invalid("quality.novelty_alpha", "must be positive");
+  if (!(q.novelty_alpha > 0)) return invalid_config("quality.novelty_alpha", "must be positive");
   for (const auto& [task, w] : q.task_weights) {
-    if (!(w >= 0)) return invalid("quality.task_weights." + task, "must be ≥ 0");
+    if (!(w >= 0)) return invalid_config("quality.task_weights." + task, "must be ≥ 0");
   }
-  if (!(q.default_task_weight >= 0)) return invalid("quality.default_task_weight", "must be ≥ 0");
-  if (!(q.diversity_gain >= 0)) return invalid("quality.diversity_gain", "must be ≥ 0");
+  if (!(q.default_task_weight >= 0)) return invalid_config("quality.default_task_weight", "must be ≥ 0");
+  if (!(q.diversity_gain >= 0)) return invalid_config("quality.diversity_gain", "must be ≥ 0");
   if (!(q.near_duplicate_below >= 0 && q.near_duplicate_below <= 1)) {
-    return invalid("quality.near_duplicate_below", "must be in [0, 1]");
+    return invalid_config("quality.near_duplicate_below", "must be in [0, 1]");
   }
-  if (q.ann_m < 2 || q.ann_m > 256) return invalid("quality.ann_m", "must be in [2, 256]");
-  if (q.ann_ef_construction < 1) return invalid("quality.ann_ef_construction", "must be ≥ 1");
-  if (q.ann_ef_search < 1) return invalid("quality.ann_ef_search", "must be ≥ 1");
+  if (q.ann_m < 2 || q.ann_m > 256) return invalid_config("quality.ann_m", "must be in [2, 256]");
+  if (q.ann_ef_construction < 1) return invalid_config("quality.ann_ef_construction", "must be ≥ 1");
+  if (q.ann_ef_search < 1) return invalid_config("quality.ann_ef_search", "must be ≥ 1");
   return ok_status();
 }
 
 Status check_limits(const GatewayConfig& c) {
   const auto& e = c.episodes;
-  if (!(e.max_duration_s > 0)) return invalid("episodes.max_duration_s", "must be positive");
-  if (e.max_embedding_dim < 1) return invalid("episodes.max_embedding_dim", "must be ≥ 1");
-  if (e.max_capture_age_s < 1) return invalid("episodes.max_capture_age_s", "must be ≥ 1");
-  if (e.max_future_skew_s > 300) return invalid("episodes.max_future_skew_s", "at most 300 s (SPEC §2 step 3)");
+  if (!(e.max_duration_s > 0)) return invalid_config("episodes.max_duration_s", "must be positive");
+  if (e.max_embedding_dim < 1) return invalid_config("episodes.max_embedding_dim", "must be ≥ 1");
+  if (e.max_capture_age_s < 1) return invalid_config("episodes.max_capture_age_s", "must be ≥ 1");
+  if (e.max_future_skew_s > 300) return invalid_config("episodes.max_future_skew_s", "at most 300 s (SPEC §2 step 3)");
   const auto& s = c.server;
-  if (s.io_threads < 1) return invalid("server.io_threads", "must be ≥ 1");
-  if (s.max_body_bytes < 1024) return invalid("server.max_body_bytes", "must be ≥ 1024");
-  if (s.max_header_bytes < 1024) return invalid("server.max_header_bytes", "must be ≥ 1024");
-  if (s.read_timeout_ms < 1) return invalid("server.read_timeout_ms", "must be ≥ 1");
-  if (s.queue_capacity < 1) return invalid("server.queue_capacity", "must be ≥ 1");
-  if (s.queue_per_key < 1) return invalid("server.queue_per_key", "must be ≥ 1");
-  if (!(s.rate_per_s > 0)) return invalid("server.rate_per_s", "must be positive");
-  if (s.rate_burst < 1) return invalid("server.rate_burst", "must be ≥ 1");
+  if (s.io_threads < 1) return invalid_config("server.io_threads", "must be ≥ 1");
+  if (s.max_body_bytes < 1024) return invalid_config("server.max_body_bytes", "must be ≥ 1024");
+  if (s.max_header_bytes < 1024) return invalid_config("server.max_header_bytes", "must be ≥ 1024");
+  if (s.read_timeout_ms < 1) return invalid_config("server.read_timeout_ms", "must be ≥ 1");
+  if (s.queue_capacity < 1) return invalid_config("server.queue_capacity", "must be ≥ 1");
+  if (s.queue_per_key < 1) return invalid_config("server.queue_per_key", "must be ≥ 1");
+  if (!(s.rate_per_s > 0)) return invalid_config("server.rate_per_s", "must be positive");
+  if (s.rate_burst < 1) return invalid_config("server.rate_burst", "must be ≥ 1");
   if (s.checkpoint_interval_s < 1 || s.checkpoint_interval_s > 86400) {
-    return invalid("server.checkpoint_interval_s", "must be in [1, 86400] (checkpoints at least daily)");
+    return invalid_config("server.checkpoint_interval_s", "must be in [1, 86400] (checkpoints at least daily)");
   }
-  if (c.robot.empty()) return invalid("gate.robot", "must name a robot");
+  if (c.robot.empty()) return invalid_config("gate.robot", "must name a robot");
   return ok_status();
 }
 
 // A leader needs m − 1 co-signers it can ask; a co-signer needs only the set (it may be empty there).
 Status check_quorum_config(const QuorumConfig& q) {
-  if (q.m < 1) return invalid("quorum.m", "must be ≥ 1");
+  if (q.m < 1) return invalid_config("quorum.m", "must be ≥ 1");
   if (q.m > 1 || !q.oracles.empty()) {
     if (auto s = registry::check_oracle_set({q.oracles, q.m}); !s) {
-      return invalid(s.error().field == "quorum" ? "quorum.m" : "quorum.oracles", s.error().detail);
+      return invalid_config(s.error().field == "quorum" ? "quorum.m" : "quorum.oracles", s.error().detail);
     }
-    if (q.cosigners.size() + 1 < q.m) return invalid("quorum.cosigners", "fewer co-signers than m − 1");
+    if (q.cosigners.size() + 1 < q.m) return invalid_config("quorum.cosigners", "fewer co-signers than m − 1");
   }
-  if (q.timeout_ms < 1) return invalid("quorum.timeout_ms", "must be ≥ 1");
-  if (q.max_skew_s < 1 || q.max_skew_s > 3600) return invalid("quorum.max_skew_s", "must be in [1, 3600]");
+  if (q.timeout_ms < 1) return invalid_config("quorum.timeout_ms", "must be ≥ 1");
+  if (q.max_skew_s < 1 || q.max_skew_s > 3600) return invalid_config("quorum.max_skew_s", "must be in [1, 3600]");
   return ok_status();
 }
 
 }  // namespace
 
 Status check_gateway_config(const GatewayConfig& c) {
-  if (c.registry.domain.chain_id == 0) return invalid("domain.chain_id", "must be positive");
+  if (c.registry.domain.chain_id == 0) return invalid_config("domain.chain_id", "must be positive");
   if (!c.development && c.registry.domain.verifying_contract.is_zero()) {
-    return invalid("domain.verifying_contract", "the zero address is allowed only in development mode");
+    return invalid_config("domain.verifying_contract", "the zero address is allowed only in development mode");
   }
   if (auto v = registry::validate(c.registry.ledger); !v) {
-    return invalid("ledger." + v.error().field, v.error().detail);
+    return invalid_config("ledger." + v.error().field, v.error().detail);
   }
   if (auto q = check_quality(c.quality); !q) return q;
   if (auto q = check_quorum_config(c.quorum); !q) return q;

@@ -9,7 +9,7 @@ using han::eip712::parse_json_strict;
 
 namespace {
 
-void expect_error(std::string_view text, const std::string& code, const std::string& field,
+void expect_json_error(std::string_view text, const std::string& code, const std::string& field,
                   const JsonLimits& limits = {}) {
   auto r = parse_json_strict(text, limits);
   const std::string head(text.substr(0, 40));
@@ -28,16 +28,16 @@ TEST(JsonStrict, ParsesWhatJsonParseParses) {
 }
 
 TEST(JsonStrict, RefusesDuplicateKeysNamingThePath) {
-  expect_error(R"({"a":1,"a":2})", "json_duplicate_key", "a");
-  expect_error(R"({"m":{"x":[0,{"k":1,"k":1}]}})", "json_duplicate_key", "m.x[1].k");
+  expect_json_error(R"({"a":1,"a":2})", "json_duplicate_key", "a");
+  expect_json_error(R"({"m":{"x":[0,{"k":1,"k":1}]}})", "json_duplicate_key", "m.x[1].k");
   EXPECT_TRUE(parse_json_strict(R"({"a":{"k":1},"b":{"k":1}})").ok());  // the same key in two objects is fine
 }
 
 TEST(JsonStrict, RefusesOutOfRangeNumbersAndMalformedInput) {
-  expect_error("[1e999]", "invalid_json", "byte 6");
-  expect_error(R"({"a":1,})", "invalid_json", "byte 8");
-  expect_error("", "invalid_json", "byte 1");
-  expect_error("[1] x", "invalid_json", "byte 5");
+  expect_json_error("[1e999]", "invalid_json", "byte 6");
+  expect_json_error(R"({"a":1,})", "invalid_json", "byte 8");
+  expect_json_error("", "invalid_json", "byte 1");
+  expect_json_error("[1] x", "invalid_json", "byte 5");
   auto tiny = parse_json_strict("[1e-400]");  // underflow is 0, as in JavaScript and strtod
   ASSERT_TRUE(tiny.ok());
   EXPECT_EQ((*tiny)[0].get<double>(), 0.0);
@@ -57,17 +57,17 @@ TEST(JsonStrict, ErrorsNeverQuoteTheInput) {
 TEST(JsonStrict, BoundsSizeDepthAndValueCount) {
   JsonLimits small;
   small.max_bytes = 10;
-  expect_error("[1,2,3,4,5,6]", "json_too_large", "", small);
+  expect_json_error("[1,2,3,4,5,6]", "json_too_large", "", small);
   EXPECT_TRUE(parse_json_strict("[1,2,3,4]", small).ok());
-  expect_error(std::string(65, '[') + std::string(65, ']'), "json_too_deep", "");
+  expect_json_error(std::string(65, '[') + std::string(65, ']'), "json_too_deep", "");
   EXPECT_TRUE(parse_json_strict(std::string(64, '[') + std::string(64, ']')).ok());
   JsonLimits few;
   few.max_values = 4;
-  expect_error("[1,2,3,4]", "json_too_many_values", "", few);
+  expect_json_error("[1,2,3,4]", "json_too_many_values", "", few);
   EXPECT_TRUE(parse_json_strict("[1,2,3]", few).ok());
   // A megabyte of nesting is refused at the depth bound, without recursion; more than 1 MiB by its size.
-  expect_error(std::string(500000, '[') + std::string(500000, ']'), "json_too_deep", "");
-  expect_error(std::string(600000, '[') + std::string(600000, ']'), "json_too_large", "");
+  expect_json_error(std::string(500000, '[') + std::string(500000, ']'), "json_too_deep", "");
+  expect_json_error(std::string(600000, '[') + std::string(600000, ']'), "json_too_large", "");
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::synthetic_motion;
 
-void expect_error(const Result<Motion>& r, const std::string& code, const std::string& field) {
+void expect_refusal(const Result<Motion>& r, const std::string& code, const std::string& field) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, code) << r.error().detail;
   EXPECT_EQ(r.error().field, field);
@@ -32,11 +32,11 @@ std::string replace_first(std::string text, const std::string& from, const std::
 
 TEST(MotionHostile, JsonDuplicateKeysAreRefused) {
   const std::string text = write_motion_json(synthetic_motion(3));
-  expect_error(parse_motion_json(replace_first(text, "\"fps\":30.0", "\"fps\":30.0,\"fps\":60"), {}),
+  expect_refusal(parse_motion_json(replace_first(text, "\"fps\":30.0", "\"fps\":30.0,\"fps\":60"), {}),
                "motion_duplicate_key", "fps");
-  expect_error(parse_motion_json(replace_first(text, "\"joints\":[", "\"joints\":[],\"joints\":["), {}),
+  expect_refusal(parse_motion_json(replace_first(text, "\"joints\":[", "\"joints\":[],\"joints\":["), {}),
                "motion_duplicate_key", "frames[0].joints");
-  expect_error(parse_motion_json(replace_first(text, "{\"fps\"", "{\"x\":{\"a\":1,\"a\":2},\"fps\""), {}),
+  expect_refusal(parse_motion_json(replace_first(text, "{\"fps\"", "{\"x\":{\"a\":1,\"a\":2},\"fps\""), {}),
                "motion_duplicate_key", "a");
   EXPECT_TRUE(parse_motion_json(replace_first(text, "{\"fps\"", "{\"x\":{\"a\":[{}],\"b\":null},\"fps\""), {}).ok());
 }
@@ -80,16 +80,16 @@ TEST(MotionHostile, CsvAndJsonAgreeBeyondADoublesRange) {
 TEST(MotionHostile, FpsThatIsNotAFrameRateIsRefused) {
   const Motion m = synthetic_motion(3);
   for (double fps : {0.0, -30.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
-    expect_error(parse_motion_csv(write_motion_csv(m), fps, {}), "motion_bad_fps", "fps");
+    expect_refusal(parse_motion_csv(write_motion_csv(m), fps, {}), "motion_bad_fps", "fps");
   const fs::path dir = fs::temp_directory_path() / ("han_fps_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "m.csv") << write_motion_csv(m);
   std::ofstream(dir / "m.json") << write_motion_json(m);
   for (double fps : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
-    expect_error(read_motion_file((dir / "m.csv").string(), std::nullopt, fps, {}), "motion_bad_fps", "fps");
-    expect_error(read_motion_file((dir / "m.json").string(), std::nullopt, fps, {}), "motion_bad_fps", "fps");
+    expect_refusal(read_motion_file((dir / "m.csv").string(), std::nullopt, fps, {}), "motion_bad_fps", "fps");
+    expect_refusal(read_motion_file((dir / "m.json").string(), std::nullopt, fps, {}), "motion_bad_fps", "fps");
   }
-  expect_error(read_motion_file((dir / "m.json").string(), std::nullopt, 60.0, {}), "motion_bad_fps", "fps");
+  expect_refusal(read_motion_file((dir / "m.json").string(), std::nullopt, 60.0, {}), "motion_bad_fps", "fps");
   EXPECT_TRUE(read_motion_file((dir / "m.json").string(), std::nullopt, 30.0, {}).ok());
   fs::remove_all(dir);
 }
@@ -100,7 +100,7 @@ TEST(MotionHostile, DirectoriesAndFifosAreNotRegularFiles) {
   ASSERT_EQ(::mkfifo((dir / "pipe.csv").c_str(), 0600), 0);
   // A FIFO with no writer must not block the reader.
   for (const char* name : {"sub.json", "pipe.csv"})
-    expect_error(read_motion_file((dir / name).string(), std::nullopt, std::nullopt, {}), "motion_io_error",
+    expect_refusal(read_motion_file((dir / name).string(), std::nullopt, std::nullopt, {}), "motion_io_error",
                  (dir / name).string());
   auto r = read_motion_file((dir / "sub.json").string(), std::nullopt, std::nullopt, {});
   EXPECT_EQ(r.error().detail, "not a regular file");
@@ -118,9 +118,9 @@ TEST(MotionHostile, ReadingStopsAtTheFrameBound) {
   for (int i = 0; i < 12; ++i) frames += frame;
   frames.pop_back();
   lim.expected_joints = 0;
-  expect_error(parse_motion_json("{\"fps\":10,\"frames\":[" + frames + "]}", lim), "motion_too_long", "frames");
+  expect_refusal(parse_motion_json("{\"fps\":10,\"frames\":[" + frames + "]}", lim), "motion_too_long", "frames");
   lim.expected_joints = 2;
-  expect_error(parse_motion_json(R"({"fps":10,"frames":[{"root_pos":[0,0,0.8],"root_quat_wxyz":[1,0,0,0],)"
+  expect_refusal(parse_motion_json(R"({"fps":10,"frames":[{"root_pos":[0,0,0.8],"root_quat_wxyz":[1,0,0,0],)"
                                  R"("joints":[1,2,3,4,5]}]})",
                                  lim),
                "motion_joint_count", "frames[0].joints");

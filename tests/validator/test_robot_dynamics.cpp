@@ -23,7 +23,7 @@ namespace hv = han::validator;
 namespace {
 
 constexpr int kSteps = 500;          // 1 s at 2 ms
-constexpr double kPosTol = 0.001;    // m, worst body position difference over the second
+constexpr double kDynamicsPosTol = 0.001;    // m, worst body position difference over the second
 constexpr double kJointTol = 0.002;  // rad
 
 using MutableModel = std::unique_ptr<mjModel, hv::ModelDeleter>;
@@ -152,6 +152,6 @@ TEST_F(G1Dynamics, SameTorquesGiveTheSameTrajectoryOverOneSecond) {
   std::printf("1 s of the same torques: worst body position difference %.3g m, joint %.3g rad (joints moved up to %.3g rad)\n",
               worst_x, worst_q, moved);
   EXPECT_GT(moved, 0.02) << "the torque sequence must move the joints for the comparison to mean anything";
-  EXPECT_LE(worst_x, kPosTol);
+  EXPECT_LE(worst_x, kDynamicsPosTol);
   EXPECT_LE(worst_q, kJointTol);
 }
