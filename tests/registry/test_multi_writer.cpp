@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <thread>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -57,6 +58,17 @@ void kill_and_reap(pid_t pid) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "a writer exited on its own (status " << status << ")";
 }
 
+// Kills and reaps the writers still running when the test ends early (a failed ASSERT returns at once):
+// a writer left alive keeps CTest's output pipe open, and CTest waits for it until the test's timeout.
+struct Writers {
+  std::vector<pid_t> pids;
+  ~Writers() {
+    for (pid_t pid : pids) {
+      if (pid > 0 && ::kill(pid, SIGKILL) == 0) ::waitpid(pid, nullptr, 0);
+    }
+  }
+};
+
 }  // namespace
 
 TEST(MultiWriter, ConcurrentProcessesKeepOneLogAndLoseNothingAcknowledged) {
@@ -64,7 +76,8 @@ TEST(MultiWriter, ConcurrentProcessesKeepOneLogAndLoseNothingAcknowledged) {
   const std::string db = db_in(dir, "shared.db");
   constexpr int kWriters = 3;
   { ASSERT_TRUE(Registry::open(db, test_config()).ok()); }  // schema in place before they race
-  std::vector<pid_t> pids;
+  Writers writers;
+  std::vector<pid_t>& pids = writers.pids;
   std::vector<std::string> acks;
   for (int w = 0; w < kWriters; ++w) {
     acks.push_back(dir.file("acks" + std::to_string(w) + ".txt"));
@@ -72,10 +85,10 @@ TEST(MultiWriter, ConcurrentProcessesKeepOneLogAndLoseNothingAcknowledged) {
   }
   // Writer 0 dies mid-run; a replacement in its lane starts on the same database.
   ASSERT_TRUE(wait_for_acks(acks[0], 15));
-  kill_and_reap(pids[0]);
+  kill_and_reap(std::exchange(pids[0], -1));
   pids[0] = spawn(db, acks[0], 1);
   for (const auto& a : acks) ASSERT_TRUE(wait_for_acks(a, 30)) << a;
-  for (pid_t pid : pids) kill_and_reap(pid);
+  for (pid_t& pid : pids) kill_and_reap(std::exchange(pid, -1));
 
   std::vector<AckedAppend> all;
   std::map<std::uint64_t, Bytes32> by_index;
