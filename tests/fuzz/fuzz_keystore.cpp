@@ -1,6 +1,8 @@
 // libFuzzer target: V3 keystore JSON. Invariants: no crash or sanitizer report; no error quotes the
-// password. Harness restriction: KDF costs above n·r·p = 2^12 or c = 2^12 are skipped (the library's caps,
-// 2^24 and 2^21, are unit-tested; here they would make each run seconds long).
+// password. Harness restriction, for speed: a KDF that would really run with a cost above 2^8 (n·r·p, or
+// pbkdf2's c) is skipped — the KDF code is the same for every cost, and at the old bound of 2^12 each such
+// input took milliseconds (most of the run's time). Costs the library refuses (n·r·p above 2^24, c above
+// 2^21, bad n) are still decrypted: they are refused before any work, and that check is what is fuzzed.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -10,6 +12,9 @@
 
 namespace {
 
+constexpr double kHarnessMaxWork = 256;
+constexpr double kLibraryMaxPbkdf2 = 1 << 21;  // keystore.cpp's kMaxPbkdf2Iterations
+
 bool cheap(const nlohmann::json& ks) {
   for (const char* c : {"crypto", "Crypto"}) {
     if (!ks.is_object() || !ks.contains(c) || !ks[c].is_object()) continue;
@@ -18,7 +23,13 @@ bool cheap(const nlohmann::json& ks) {
     auto num = [&](const char* k) -> double {
       return kp.contains(k) && kp[k].is_number() ? kp[k].get<double>() : 1.0;
     };
-    if (num("n") * num("r") * num("p") > 4096 || num("c") > 4096) return false;
+    const double n = num("n"), r = num("r"), p = num("p"), iterations = num("c");
+    if (iterations > kHarnessMaxWork && iterations <= kLibraryMaxPbkdf2) return false;
+    if (n * r * p <= kHarnessMaxWork) continue;
+    const bool integral = n >= 0 && r >= 0 && p >= 0 && n < 0x1p63 && r <= 0xffffffffu && p <= 0xffffffffu;
+    if (integral && han::eip712::check_scrypt_params({static_cast<std::uint64_t>(n), static_cast<std::uint32_t>(r),
+                                                      static_cast<std::uint32_t>(p)}).ok())
+      return false;  // the library would run it
   }
   return true;
 }

@@ -36,13 +36,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto doc = han::registry::parse_proof_document(text);
   if (!doc) return 0;
   if (const auto* p = std::get_if<han::registry::InclusionProofDocument>(&*doc)) {
-    const han::Bytes32 root = root_of(kSize);
+    static const han::Bytes32 root = root_of(kSize);
     const bool ok = merkle::verify_inclusion(p->leaf_index, p->tree_size, p->leaf_hash.view(), p->proof, root.view()).ok();
     if (ok && (p->tree_size != kSize || p->leaf_index >= kSize || p->leaf_hash != leaf(p->leaf_index))) __builtin_trap();
   } else {
     const auto& c = std::get<han::registry::ConsistencyProofDocument>(*doc);
     if (c.size1 == 0 || c.size1 > kSize) return 0;
-    const han::Bytes32 r1 = root_of(c.size1), r2 = root_of(kSize);
+    static const han::Bytes32 r2 = root_of(kSize);
+    const han::Bytes32 r1 = root_of(c.size1);
     (void)merkle::verify_consistency(c.size1, c.size2, c.proof, r1.view(), r2.view());
   }
   return 0;
