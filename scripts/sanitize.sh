@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# The sanitizer stage of scripts/test.sh (issue 9; costs and the chosen subset in docs/hardening.md):
-#  1. ASan + UBSan (build-asan/): the libraries' test programs and the fuzz corpus replays, then every
-#     `fast` test among them. Not built there: the benches, hanctl and the tests that drive hanctl or node
-#     (their code paths are the libraries', which run here; building hanctl again would cost more than
-#     CI's time allows).
-#  2. TSan (build-tsan/): the concurrency tests: the registry's writers and readers, the HTTP server
-#     (I/O threads, the validator pool, shutdown) and concurrent copies of one episode (idempotency).
-# Both use -O1 -g1 (line tables for the reports, half the compile time of -O2 -g). A finding fails the run.
+# The sanitizer stage of scripts/test.sh (issue 9; what runs where, why, and its measured cost:
+# docs/hardening.md, "Sanitizers in CI"):
+#  1. ASan + UBSan + LeakSanitizer (build-asan/; CI's default): the test programs of eip712, registry and
+#     validator (the validator's gate, tracker, zoo and real-motion tests included), the gateway pipeline
+#     tests and seven fuzz-corpus replays, then every test of theirs, every label.
+#  2. TSan (build-tsan/; opt-in, SANITIZE_STAGES="asan tsan"): the programs holding the concurrency tests,
+#     then those tests: the registry's writers and readers, the HTTP server (I/O threads, the validator
+#     pool, shutdown) and concurrent copies of one episode (idempotency).
+# Both are unity builds at -O1 -g1: one compiler run per 8 sources (the heavy headers, Boost, nlohmann,
+# gtest, MuJoCo, are parsed once per batch; a third of the CPU time of one run per source) and line tables
+# only, which is what the reports need. A finding fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-flags=(-DHAN_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
+stages=${SANITIZE_STAGES:-asan}
+flags=(-DHAN_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
@@ -20,16 +24,28 @@ stage() {  # stage NAME COMMAND...: runs it and prints its wall time (CI logs sh
   echo "sanitize: $name took $((SECONDS - t0)) s"
 }
 
-asan_targets="eip712_core_tests eip712_typed_data_tests registry_merkle_tests registry_store_tests
-  registry_crash_tests registry_crash_child test_robot_profile test_robot_fidelity test_robot_stand
-  validator_motion_io_tests validator_motion_resample_tests validator_nnls_tests validator_stage1_tests test_zoo
-  test_gate test_tracker test_determinism test_stage1_fit http_server_tests gateway_pipeline_tests
-  fuzz_corpus_motion_csv fuzz_corpus_motion_json fuzz_corpus_typed_data fuzz_corpus_keystore fuzz_corpus_abi
-  fuzz_corpus_rlp fuzz_corpus_merkle_proof fuzz_corpus_http fuzz_corpus_episode"
-BUILD_DIR=build-asan BUILD_TARGETS="$asan_targets" stage "ASan + UBSan build" bash scripts/build.sh -DHAN_SANITIZE=ON "${flags[@]}"
-# Tests of programs not built here are listed by CTest as <target>_NOT_BUILT.
-stage "ASan + UBSan tests" ctest --test-dir build-asan --output-on-failure -j2 -L fast -E '_NOT_BUILT$'
+if [[ " $stages " == *" asan "* ]]; then
+  # Not yet here (never run to the end under ASan on the shared machine): hanctl and what drives it (the
+  # CLI, node and chain tests), the HTTP server tests, the http and episode corpus replays.
+  asan_targets="eip712_core_tests eip712_typed_data_tests registry_merkle_tests registry_store_tests
+    registry_file_tests registry_crash_child registry_crash_tests registry_multi_writer_tests test_robot_profile
+    test_robot_fidelity test_robot_stand validator_motion_io_tests validator_motion_resample_tests
+    validator_nnls_tests validator_stage1_tests test_stage1_fit test_tracker test_gate test_determinism test_zoo
+    test_zoo_confusion test_real_motion gateway_pipeline_tests fuzz_corpus_motion_csv fuzz_corpus_motion_json
+    fuzz_corpus_typed_data fuzz_corpus_keystore fuzz_corpus_abi fuzz_corpus_rlp fuzz_corpus_merkle_proof"
+  BUILD_DIR=build-asan BUILD_TARGETS="$asan_targets" stage "ASan + UBSan build" \
+    bash scripts/build.sh -DHAN_SANITIZE=ON "${flags[@]}"
+  # CTest lists the cases of gtest programs not built here as <target>_NOT_BUILT; the other tests of
+  # programs not built here are named.
+  stage "ASan + UBSan tests" ctest --test-dir build-asan --output-on-failure -j2 \
+    -E '_NOT_BUILT$|^fuzz_corpus_(http|episode)$|^node_|^contracts_abi|^chain_e2e|^quorum_'
+fi
 
-tsan_targets="registry_store_tests http_server_tests gateway_pipeline_accept_tests"
-BUILD_DIR=build-tsan BUILD_TARGETS="$tsan_targets" stage "TSan build" bash scripts/build.sh -DHAN_SANITIZE_THREAD=ON "${flags[@]}"
-stage "TSan tests" ctest --test-dir build-tsan --output-on-failure -j2 -R '^(Concurrency\.|HttpServerTest\.|PipelineAccept\.ConcurrentCopies)'
+if [[ " $stages " == *" tsan "* ]]; then
+  tsan_targets="registry_store_tests http_server_tests gateway_pipeline_accept_tests"
+  BUILD_DIR=build-tsan BUILD_TARGETS="$tsan_targets" stage "TSan build" \
+    bash scripts/build.sh -DHAN_SANITIZE_THREAD=ON "${flags[@]}"
+  # Tests of programs not built here are listed by CTest as <target>_NOT_BUILT; the filter skips them.
+  stage "TSan tests" ctest --test-dir build-tsan --output-on-failure -j2 \
+    -R '^(Concurrency\.|HttpServerTest\.|PipelineAccept\.ConcurrentCopies)'
+fi

@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# The README's test command (and CI's, .ci/run): set up, build, run every CTest test. Pass `-L fast` etc.
-# to select by label.
-#   --sanitizers  then run scripts/sanitize.sh: the libraries' fast tests under ASan + UBSan (build-asan/)
-#                 and the concurrency tests under TSan (build-tsan/). Not yet CI's default: its cost on a
-#                 2-core machine is unmeasured (docs/hardening.md, "Sanitizers in CI").
+# The README's test command (and CI's, .ci/run): set up, build, run every CTest test, then the sanitizer
+# stage (scripts/sanitize.sh: the library, validator and pipeline test programs once more under ASan + UBSan
+# in build-asan/; what runs and its cost: docs/hardening.md). Pass `-L fast` etc. to select by label (the
+# sanitizer stage always runs its own selection).
+#   --no-sanitizers  skip the sanitizer stage (a quick local run; CI always runs it)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-sanitizers=0
+sanitizers=1
 args=()
 for a in "$@"; do
-  if [ "$a" = --sanitizers ]; then sanitizers=1; else args+=("$a"); fi
+  case $a in
+    --no-sanitizers) sanitizers=0 ;;
+    --sanitizers) sanitizers=1 ;;  # the default; kept so that older command lines still work
+    *) args+=("$a") ;;
+  esac
 done
 bash scripts/setup.sh
 bash scripts/build.sh

@@ -1,4 +1,9 @@
 include(GoogleTest)
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # In a unity batch every test file is an included file, so GCC takes each TEST_F on a fixture from an
+  # anonymous namespace for a header class using a file-local type (-Wsubobject-linkage): not so here.
+  add_compile_options(-Wno-subobject-linkage)
+endif()
 set(HAN_REFERENCE_DIR ${HAN_SHARED_DIR}/reference)
 
 # han_add_gtest(NAME SOURCES... LIBS ... LABELS ...): one gtest executable, its cases registered with CTest.
