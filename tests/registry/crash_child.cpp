@@ -22,7 +22,10 @@ int main(int argc, char** argv) {
   }
   const std::uint64_t lane = argc == 4 ? std::stoull(argv[3]) : 0;
   const RegistryConfig cfg = test_config();
+  // db_busy: another writer held the lock past the registry's bounded wait (a slow machine, a sanitizer
+  // build); a gateway answers 503 and its client retries, so the writer retries too.
   auto reg = Registry::open(argv[1], cfg);
+  while (!reg && reg.error().code == "db_busy") reg = Registry::open(argv[1], cfg);
   if (!reg) {
     std::fprintf(stderr, "open: %s\n", reg.error().code.c_str());
     return 1;
@@ -40,6 +43,10 @@ int main(int argc, char** argv) {
     }
     const std::uint64_t episode = i % 2 == 0 ? i : i + (lane << 32);
     auto out = reserve_and_accept(**reg, make_request(episode, oracle, cfg.domain, contributor, t));
+    if (!out && out.error().code == "db_busy") {
+      --i;  // the same episode again
+      continue;
+    }
     if (!out) {
       std::fprintf(stderr, "accept %llu: %s %s\n", static_cast<unsigned long long>(i), out.error().code.c_str(),
                    out.error().detail.c_str());
