@@ -14,9 +14,10 @@
 #include <sstream>
 #include <thread>
 
+#include "bench_args.h"
 #include "han/eip712/hash.h"
 #include "han/eip712/oracle_types.h"
-#include "han/gateway/http/server.h"
+#include "han/gateway/http/serve.h"
 #include "han/gateway/pipeline.h"
 #include "han/gateway/signer.h"
 #include "han/validator/motion_io.h"
@@ -77,14 +78,14 @@ Options parse_options(int argc, char** argv) {
     if (a == "--db" && i + 1 < argc) {
       o.db = argv[++i];
     } else if (a == "--instances" && i + 1 < argc) {
-      o.instances = static_cast<unsigned>(std::stoul(argv[++i]));
+      o.instances = static_cast<unsigned>(han::bench::count_arg("bench_gateway", "--instances", argv[++i], 1, 64));
     } else {
       positional.push_back(a);
     }
   }
-  if (positional.size() > 0) o.episodes = std::stoul(positional[0]);
-  if (positional.size() > 1) o.workers = static_cast<unsigned>(std::stoul(positional[1]));
-  if (positional.size() > 2) o.frames = std::stoul(positional[2]);
+  if (positional.size() > 0) o.episodes = han::bench::count_arg("bench_gateway", "EPISODES", positional[0], 1, 1000000);
+  if (positional.size() > 1) o.workers = static_cast<unsigned>(han::bench::count_arg("bench_gateway", "WORKERS", positional[1], 1, 1024));
+  if (positional.size() > 2) o.frames = han::bench::count_arg("bench_gateway", "FRAMES", positional[2], 10, 100000);
   return o;
 }
 
@@ -105,19 +106,6 @@ struct Instance {
   std::unique_ptr<gw::http::Server> server;
 };
 
-gw::http::ServerDeps deps_of(const gw::GatewayConfig& config, const gw::GatewayHandle& h) {
-  gw::http::ServerDeps deps;
-  deps.config = config.server;
-  deps.registry = h.registry.get();
-  deps.gate = h.gate.get();
-  const gw::Pipeline& p = *h.pipeline;
-  deps.episodes.submit_episode = [&p](const json& j) { return p.submit_episode(j); };
-  deps.episodes.attestation = [&p](std::string_view hash) { return p.attestation(hash); };
-  deps.episodes.latest_checkpoint = [&p] { return p.latest_checkpoint(); };
-  deps.episodes.make_checkpoint = [&p] { return p.make_checkpoint(); };
-  return deps;
-}
-
 // `o.instances` gateways on one database (the SQLite file of the first data dir, or o.db), each serving.
 std::vector<Instance> start_instances(const Options& o, gw::GatewayConfig config, const std::filesystem::path& dir) {
   config.server.validator_workers = std::max(1u, (o.workers + o.instances - 1) / o.instances);
@@ -130,7 +118,7 @@ std::vector<Instance> start_instances(const Options& o, gw::GatewayConfig config
       std::fprintf(stderr, "open_gateway: %s: %s\n", handle.error().code.c_str(), handle.error().detail.c_str());
       std::exit(2);
     }
-    auto server = gw::http::Server::start(deps_of(config, *handle));
+    auto server = gw::http::Server::start(gw::http::server_deps(config.server, *handle));
     if (!server) {
       std::fprintf(stderr, "server: %s\n", server.error().detail.c_str());
       std::exit(2);

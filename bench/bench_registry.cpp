@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_args.h"
 #include "han/eip712/hash.h"
 #include "han/eip712/oracle_types.h"
 #include "han/registry/merkle.h"
@@ -112,9 +113,9 @@ int main(int argc, char** argv) {
     } else if (a == "--keep") {
       keep = true;
     } else if (a == "--writers" && i + 1 < argc) {
-      max_writers = static_cast<unsigned>(std::stoul(argv[++i]));
+      max_writers = static_cast<unsigned>(han::bench::count_arg("bench_registry", "--writers", argv[++i], 1, 64));
     } else {
-      n = std::stoull(a);
+      n = han::bench::count_arg("bench_registry", "the append count", a, 1, 1ull << 40);
     }
   }
   const bool postgres = path.starts_with("postgresql://") || path.starts_with("postgres://");

@@ -7,9 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
-#include "han/gateway/http/server.h"
-#include "han/gateway/pipeline.h"
-#include "han/gateway/signer.h"
+#include "han/gateway/http/serve.h"
 
 namespace hanctl {
 
@@ -21,22 +19,6 @@ struct ServeOptions {
   std::string data_dir, config, listen, db;
   bool cosigner = false;
 };
-
-// The HTTP layer's view of the pipeline: every episode decision stays in the Pipeline.
-gw::http::EpisodeBackend backend_of(const gw::Pipeline& p) {
-  gw::http::EpisodeBackend b;
-  b.validate_episode = [&p](const nlohmann::json& j) { return p.validate_episode(j); };
-  b.attestation = [&p](std::string_view h) { return p.attestation(h); };
-  b.latest_checkpoint = [&p] { return p.latest_checkpoint(); };
-  if (p.is_cosigner()) {  // takes work only from its leader, signs no checkpoint of its own
-    b.cosign_attestation = [&p](const nlohmann::json& j) { return p.cosign_attestation(j); };
-    b.cosign_checkpoint = [&p](const nlohmann::json& j) { return p.cosign_checkpoint(j); };
-    return b;
-  }
-  b.submit_episode = [&p](const nlohmann::json& j) { return p.submit_episode(j); };
-  b.make_checkpoint = [&p] { return p.make_checkpoint(); };
-  return b;
-}
 
 // Blocks SIGTERM/SIGINT in this thread and every thread started after it; serve() waits for them.
 sigset_t block_stop_signals() {
@@ -58,14 +40,7 @@ void serve(const ServeOptions& o) {
   if (!handle) throw ExitError{2, describe(handle.error())};
   for (const auto& note : handle->notes) std::cerr << "serve: " << note << "\n";
 
-  gw::http::ServerDeps deps;
-  deps.config = config->server;
-  deps.registry = handle->registry.get();
-  deps.gate = handle->gate.get();
-  deps.episodes = backend_of(*handle->pipeline);
-  deps.oracle_address = handle->oracle_address;
-  deps.signatures_made = [signer = handle->signer] { return signer->signatures_made(); };
-  auto server = gw::http::Server::start(std::move(deps));
+  auto server = gw::http::Server::start(gw::http::server_deps(config->server, *handle));
   if (!server) throw ExitError{2, describe(server.error())};
   std::cout << (o.cosigner ? "co-signer " : "") << "oracle " << handle->oracle_address << "\n"
             << "listening on http://" << (*server)->host() << ":" << (*server)->port() << std::endl;
