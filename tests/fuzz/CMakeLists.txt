@@ -24,7 +24,8 @@ if(HAN_FUZZ)
   target_link_libraries(han_fuzz_motion PUBLIC han::eip712 nlohmann_json::nlohmann_json)
   add_library(han_fuzz_proofs STATIC ${CMAKE_SOURCE_DIR}/registry/src/proof_document.cpp
                                      ${CMAKE_SOURCE_DIR}/registry/src/merkle_tree.cpp
-                                     ${CMAKE_SOURCE_DIR}/registry/src/merkle_verify.cpp)
+                                     ${CMAKE_SOURCE_DIR}/registry/src/merkle_verify.cpp
+                                     ${CMAKE_SOURCE_DIR}/registry/src/quorum.cpp)
   target_include_directories(han_fuzz_proofs PUBLIC ${CMAKE_SOURCE_DIR}/registry/include)
   target_link_libraries(han_fuzz_proofs PUBLIC han::eip712 nlohmann_json::nlohmann_json)
   set(HAN_FUZZ_ONLY_motion_csv han_fuzz_motion)
