@@ -7,6 +7,8 @@
 // that the request body did not contain.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -79,6 +81,24 @@ struct Harness {
   }
 };
 
+// The request's bytes with every Authorization header line's value cut out (case-insensitive name, as
+// Beast matches it).
+std::string without_authorization(std::string_view request) {
+  std::string out;
+  for (std::size_t start = 0; start < request.size();) {
+    auto end = request.find('\n', start);
+    end = end == std::string_view::npos ? request.size() : end + 1;
+    std::string_view line = request.substr(start, end - start);
+    constexpr std::string_view kName = "authorization:";
+    const bool is_auth = line.size() >= kName.size() &&
+                         std::equal(kName.begin(), kName.end(), line.begin(),
+                                    [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); });
+    out.append(is_auth ? std::string_view("\n") : line);
+    start = end;
+  }
+  return out;
+}
+
 void check(const Answer& a, std::string_view request_bytes) {
   if (a.status < 200 || a.status > 599 || a.status == 500) __builtin_trap();
   const std::string body = a.body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
@@ -89,14 +109,13 @@ void check(const Answer& a, std::string_view request_bytes) {
       __builtin_trap();
     }
   }
+  const std::string echoable = without_authorization(request_bytes);
   for (const auto& [role, secret] : kKeys) {
     (void)role;
     const std::string_view s(secret);
-    if (body.find(s) != std::string::npos) {
-      // Only an echo of the request's own body may hold it; the Authorization header never comes back.
-      const auto at = request_bytes.find("\r\n\r\n");
-      if (at == std::string_view::npos || request_bytes.substr(at).find(s) == std::string_view::npos) __builtin_trap();
-    }
+    // Only an echo of what the request itself says outside its Authorization header (its path, its body)
+    // may hold a key; the header's value never comes back.
+    if (body.find(s) != std::string::npos && echoable.find(s) == std::string::npos) __builtin_trap();
   }
 }
 
