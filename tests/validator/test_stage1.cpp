@@ -109,6 +109,11 @@ TEST_F(Stage1, FloatingRootNeedsTheWholeGravityWrench) {
       EXPECT_NEAR(r.series.residual_g[k], 1.0, 0.02) << "t=" << t;
       EXPECT_EQ(r.series.contacts[k], (std::array<std::uint8_t, 4>{0, 0, 0, 0}));
     }
+    // Held still in the air, the residual is the model's weight exactly: its unit is mass_of·g, the same
+    // m·g the tracker's assist is measured in.
+    if (t > 1.25 && t < 1.75) {
+      EXPECT_NEAR(r.series.residual_g[k], 1.0, 1e-9) << "t=" << t;
+    }
     if (t < 0.7 || t > 2.3) {
       EXPECT_LT(r.series.residual_g[k], 0.01) << "t=" << t;
     }
@@ -346,6 +351,27 @@ TEST_F(Stage1, TorqueRuleReadsTheWindowedMean) {
   EXPECT_TRUE(has(run(m, strict), "torque_window"));
   strict.max_window_torque_ratio = 1.01 * held;
   EXPECT_FALSE(has(run(m, strict), "torque_window"));
+}
+
+TEST_F(Stage1, TorqueRuleNamesTheMotionFrameWhenTheDynamicsResample) {
+  // Standing still, then a fast squat from 2 s (frame 60 at 30 fps): the worst torque window lies in the
+  // squat. With the dynamics resampled at 4× the frame rate, the reasons must still name motion frames
+  // (the last is 118), not inverse-dynamics samples (the squat starts at sample 240 there).
+  const Motion m = standing(3.93, [](MotionFrame& f, double t) {
+    if (t >= 2.0) squat(2.5)(f, t - 2.0);
+  });
+  Stage1Config c;
+  c.id_rate_hz = 4 * m.fps;
+  c.max_window_torque_ratio = 0.5 * windowed_torque(run(m, c));
+  const Stage1Result r = run(m, c);
+  const KinematicViolation* worst = nullptr;
+  for (const auto& v : r.violations) {
+    if (v.code != "torque_window") continue;
+    EXPECT_LT(v.frame, static_cast<int>(m.frames.size())) << v.reason();
+    if (!worst || v.value > worst->value) worst = &v;
+  }
+  ASSERT_NE(worst, nullptr);
+  EXPECT_GE(worst->frame, 50) << worst->reason();
 }
 
 TEST_F(Stage1, TheSmoothingFitReadsForcesNotJitter) {

@@ -33,6 +33,12 @@ Result<ModelPtr> load_mjcf(const std::string& path) {
 
 double gravity_of(const mjModel* m) { return mju_norm3(m->opt.gravity); }
 
+double mass_of(const mjModel* m) {
+  double mass = 0;
+  for (int b = 1; b < m->nbody; ++b) mass += m->body_mass[b];
+  return mass;
+}
+
 DataPtr make_data(const mjModel* m) { return DataPtr(mj_makeData(m)); }
 
 std::string mujoco_version() { return mj_versionString(); }

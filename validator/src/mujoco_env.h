@@ -49,6 +49,9 @@ auto guarded_mujoco(const std::string& code, const std::string& field, F&& f) ->
 /// |gravity| of the model: the validator's one source of g (m·g is the unit of the residual and the assist;
 /// the zoo's pendulum uses it too).
 double gravity_of(const mjModel* m);
+/// Σ body masses of the model (the world body has none): the validator's one source of m, for both stages
+/// (the robot's total_mass is this too).
+double mass_of(const mjModel* m);
 
 /// Loads an MJCF file. Fails with `model_load_failed` and MuJoCo's message.
 Result<ModelPtr> load_mjcf(const std::string& path);

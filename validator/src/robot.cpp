@@ -127,7 +127,7 @@ Result<Robot> bind_robot(RobotProfile profile, ModelPtr model, Bytes mjcf_bytes)
   if (auto e = bind_joints(m, r)) return *e;
   if (auto e = bind_feet(m, r)) return *e;
   if (auto e = bind_tracked(m, r)) return *e;
-  r.total_mass = mj_getTotalmass(m);
+  r.total_mass = mass_of(m);
   return r;
 }
 

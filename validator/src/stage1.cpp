@@ -52,7 +52,7 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
   const mjModel* m = robot.model.get();
   DataPtr d = make_data(m);
   ContactDynamics dyn(m, layout, config.dynamics);
-  const double mg = (robot.total_mass > 0 ? robot.total_mass : mj_getTotalmass(m)) * gravity_of(m);
+  const double mg = mass_of(m) * gravity_of(m);  // the unit the tracker's assist is measured in too
   const std::size_t nj = layout.joint_dof_adr.size();
   const int count = samples.states.count;
   Stage1Series& s = r.series;
@@ -80,6 +80,7 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
     const auto& res = dyn.solve(d.get(), samples.states.qpos_at(k), samples.states.qvel_at(k),
                                 samples.states.qacc_at(k), active);
     s.time_s.push_back(samples.states.time_at(k));
+    s.frame.push_back(samples.frame[static_cast<std::size_t>(k)]);
     s.root_height_m.push_back(samples.states.qpos_at(k)[layout.root_qpos_adr + 2]);
     s.contacts.push_back(f);
     s.residual_g.push_back(res.residual_force_n / mg);

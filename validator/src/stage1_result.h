@@ -33,6 +33,7 @@ struct KinematicViolation {
 /// Per-frame series (one entry per inverse-dynamics sample) for reports.
 struct Stage1Series {
   std::vector<double> time_s;
+  std::vector<int> frame;               ///< the motion frame each sample reads (its contact flags; reasons name it)
   std::vector<double> root_height_m;
   std::vector<std::array<std::uint8_t, kContactGroups>> contacts;  ///< groups used by the dynamics
   std::vector<double> residual_g;       ///< ‖residual force‖ / (m·g)

@@ -13,7 +13,7 @@ void check_torques(const Robot& robot, const Stage1Series& s, double rate_hz, co
                    ViolationLog& log) {
   const std::size_t nj = robot.profile.torque_limits.size();
   const std::size_t n = s.time_s.size();
-  if (nj == 0 || n == 0 || s.joint_torque.size() < n * nj) return;
+  if (nj == 0 || n == 0 || s.joint_torque.size() < n * nj || s.frame.size() < n) return;
   std::vector<double> ratio(n * nj, 0.0);
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t j = 0; j < nj; ++j) {
@@ -25,7 +25,7 @@ void check_torques(const Robot& robot, const Stage1Series& s, double rate_hz, co
   const auto bad = std::find_if(ratio.begin(), ratio.end(), [](double v) { return !std::isfinite(v); });
   if (bad != ratio.end()) {
     const auto k = static_cast<std::size_t>(bad - ratio.begin()) / nj;
-    log.check("torque_window", -1, static_cast<int>(std::lround(s.time_s[k] * rate_hz)), NAN, c.max_window_torque_ratio,
+    log.check("torque_window", -1, s.frame[k], NAN, c.max_window_torque_ratio,
               "the inverse dynamics' joint torques are not finite", 1);
     return;
   }
@@ -34,8 +34,9 @@ void check_torques(const Robot& robot, const Stage1Series& s, double rate_hz, co
     const auto [value, sample] = window_mean_peak(ratio, nj, j, w);
     int over = 0;
     for (std::size_t k = 0; k < n; ++k) over += exceeds(ratio[k * nj + j], c.max_window_torque_ratio) ? 1 : 0;
-    const int frame = static_cast<int>(std::lround(s.time_s[static_cast<std::size_t>(sample)] * rate_hz));
-    log.check("torque_window", static_cast<int>(j), frame, value, c.max_window_torque_ratio,
+    // The reason names the motion frame where the worst window starts, not the inverse-dynamics sample
+    // (they differ when id_rate_hz resamples).
+    log.check("torque_window", static_cast<int>(j), s.frame[static_cast<std::size_t>(sample)], value, c.max_window_torque_ratio,
               robot.profile.joints[j] + " mean |τ| / limit over the torque window (inverse dynamics)", over);
   }
 }

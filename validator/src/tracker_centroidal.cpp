@@ -73,10 +73,4 @@ Centroidal centroidal_state(const mjModel* m, const mjData* d) {
   return c;
 }
 
-double mass_of(const mjModel* m) {
-  double mass = 0;
-  for (int b = 1; b < m->nbody; ++b) mass += m->body_mass[b];
-  return mass;
-}
-
 }  // namespace han::validator

@@ -7,7 +7,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "mujoco_env.h"  // gravity_of
+#include "mujoco_env.h"  // gravity_of, mass_of
 
 namespace han::validator {
 
@@ -19,8 +19,5 @@ struct Centroidal {
 
 /// `d` needs kinematics, mj_comPos and mj_comVel of its state (mj_step1 or mj_forward provide them).
 Centroidal centroidal_state(const mjModel* m, const mjData* d);
-
-/// Σ body masses of the model (the world body has none).
-double mass_of(const mjModel* m);
 
 }  // namespace han::validator
