@@ -1,8 +1,12 @@
 // The gate's speed. 1. On the zoo's walking motion: real-time factor (simulated s per wall s) of a full gate
-// run, and its ratio to a bare mj_step loop of the gate's model and timestep (same number of steps, from
-// the same first state, zero torques) measured in the same run. 2. `hanctl eval`'s runner on real motion
+// run, and its ratio to two bare mj_step loops of the gate's model and timestep measured in the same run:
+// the fair one replays the gate's own inputs (ctrl, dof_damping, the assist's xfrc_applied, recorded by a
+// gate run) on a fresh mjData, so it does the same physics (checked: it ends in the gate's final state);
+// the old one runs the same number of steps from the same first state with zero torques (the robot
+// collapses, so its contact work differs). 2. `hanctl eval`'s runner on real motion
 // (the first N 10-s windows of a folder, 60 fps CSV): cases per second with 1 and with 2 worker threads,
-// and their ratio. The load average is printed beside both (the numbers mean little on a busy machine).
+// three alternating runs, their ratios and the process CPU time of each. The load average is printed
+// beside both (the wall numbers mean little on a busy machine).
 // Usage: bench_validator [motion] [seconds] [eval_dir] [eval_cases]
 #include <algorithm>
 #include <chrono>
@@ -13,6 +17,7 @@
 #include <vector>
 
 #include <stdlib.h>  // getloadavg
+#include <time.h>    // clock_gettime
 
 #include "han/validator/eval.h"
 #include "han/validator/gate.h"
@@ -27,8 +32,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Wall seconds for `steps` plain mj_step calls from the motion's first frame.
-double bare_loop(const mjModel* m, const hv::Motion& motion, const hv::Robot& robot, long steps) {
+// Wall seconds for `steps` plain mj_step calls from the motion's first frame, zero inputs (the robot collapses).
+double collapse_loop(const mjModel* m, const hv::Motion& motion, const hv::Robot& robot, long steps) {
   const std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
   const auto& f = motion.frames.front();
   for (int k = 0; k < 3; ++k) d->qpos[k] = f.root_pos[static_cast<std::size_t>(k)];
@@ -39,18 +44,46 @@ double bare_loop(const mjModel* m, const hv::Motion& motion, const hv::Robot& ro
   return seconds_since(t0);
 }
 
+using ModelCopy = std::unique_ptr<mjModel, void (*)(mjModel*)>;
+
+// Wall seconds of mj_step replaying `in` on a fresh mjData and model copy; `same` says whether it ended in
+// the recorded final state bit for bit.
+double replay_loop(const mjModel* gate_model, const hv::Stage2Inputs& in, bool& same) {
+  const ModelCopy m(mj_copyModel(nullptr, gate_model), mj_deleteModel);
+  const std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto ok = hv::replay_stage2_inputs(m.get(), d.get(), in);
+  const double wall = seconds_since(t0);
+  same = ok.ok() && std::equal(in.qpos_end.begin(), in.qpos_end.end(), d->qpos) &&
+         std::equal(in.qvel_end.begin(), in.qvel_end.end(), d->qvel);
+  return wall;
+}
+
 void print_load() {
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) == 3) std::printf("load average %.2f %.2f %.2f\n", load[0], load[1], load[2]);
 }
 
-// Wall seconds of run_eval over `cases` with `jobs` threads.
-double eval_wall(const hv::Gate& gate, const std::vector<hv::EvalCase>& cases, int jobs) {
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct EvalTime {
+  double wall = 0, cpu = 0;
+};
+
+// Wall and process CPU seconds of run_eval over `cases` with `jobs` threads. The CPU time does not depend
+// on what else the machine runs: if 2 jobs cost no more CPU than 1, nothing in the runner serialises or
+// contends, and only the load (and the last case's tail) keeps the wall ratio from 2.
+EvalTime eval_time(const hv::Gate& gate, const std::vector<hv::EvalCase>& cases, int jobs) {
   hv::EvalRunOptions o;
   o.jobs = jobs;
+  const double c0 = process_cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   const auto rows = hv::run_eval(gate, cases, o);
-  return seconds_since(t0);
+  return {seconds_since(t0), process_cpu_seconds() - c0};
 }
 
 void bench_eval_scaling(const hv::Gate& gate, const std::string& dir, std::size_t count) {
@@ -64,13 +97,21 @@ void bench_eval_scaling(const hv::Gate& gate, const std::string& dir, std::size_
     return;
   }
   if (cases->size() > count) cases->resize(count);
+  // Alternating 1 and 2 jobs, three times: another process taking a core for a while then hurts both
+  // counts alike instead of one of them; each pair's ratio is printed, then the ratio of the best times.
   print_load();
-  const double one = eval_wall(gate, *cases, 1);
-  const double two = eval_wall(gate, *cases, 2);
-  std::printf("eval, %zu windows of %s: --jobs 1 %.2f s (%.2f cases/s), --jobs 2 %.2f s (%.2f cases/s)\n",
-              cases->size(), dir.c_str(), one, static_cast<double>(cases->size()) / one, two,
-              static_cast<double>(cases->size()) / two);
-  std::printf("eval throughput, 2 jobs / 1 job: %.2f×\n", one / two);
+  double best_one = 1e300, best_two = 1e300;
+  for (int rep = 0; rep < 3; ++rep) {
+    const EvalTime one = eval_time(gate, *cases, 1);
+    const EvalTime two = eval_time(gate, *cases, 2);
+    std::printf("eval, %zu windows of %s, run %d: --jobs 1 %.2f s wall (%.2f s CPU), --jobs 2 %.2f s wall "
+                "(%.2f s CPU): %.2f× throughput, CPU 2 jobs / 1 job %.2f\n",
+                cases->size(), dir.c_str(), rep + 1, one.wall, one.cpu, two.wall, two.cpu, one.wall / two.wall,
+                two.cpu / one.cpu);
+    best_one = std::min(best_one, one.wall);
+    best_two = std::min(best_two, two.wall);
+  }
+  std::printf("eval throughput, 2 jobs / 1 job (best of 3 each): %.2f×\n", best_one / best_two);
   print_load();
 }
 
@@ -102,15 +143,28 @@ int main(int argc, char** argv) {
     sim_s = r->sim_seconds;
   }
   const mjModel* m = gate.robot().model.get();
-  const long steps = std::lround(sim_s / m->opt.timestep);
-  double best_bare = 1e300;
-  for (int rep = 0; rep < 3; ++rep) best_bare = std::min(best_bare, bare_loop(m, *motion, gate.robot(), steps));
+  hv::Stage2Inputs inputs;
+  (void)gate.run(*motion, hv::GateOptions{.assist_budget = std::nullopt, .keep_series = false, .record_inputs = &inputs});
+  const long steps = inputs.steps();
+  double best_replay = 1e300, best_collapse = 1e300;
+  bool same = true;
+  for (int rep = 0; rep < 3; ++rep) {
+    bool rep_same = false;
+    best_replay = std::min(best_replay, replay_loop(m, inputs, rep_same));
+    same = same && rep_same;
+    best_collapse = std::min(best_collapse, collapse_loop(m, *motion, gate.robot(), steps));
+  }
   std::printf("motion %s: %.2f s simulated (%ld steps of %.4f s)\n", name.c_str(), sim_s, steps, m->opt.timestep);
   std::printf("gate run (stage 1 + reference + stage 2 + bands): %.3f s wall, real-time factor %.1f\n", best_gate,
               sim_s / best_gate);
-  std::printf("bare mj_step loop, same model and steps:          %.3f s wall, real-time factor %.1f\n", best_bare,
-              sim_s / best_bare);
-  std::printf("gate / bare mj_step: %.2f×\n", best_gate / best_bare);
+  std::printf("bare mj_step replaying the gate's inputs:         %.3f s wall, real-time factor %.1f (%s)\n",
+              best_replay, sim_s / best_replay,
+              same ? "ends in the gate's final state, bit for bit" : "DIFFERS from the gate's trajectory");
+  std::printf("bare mj_step, zero torques (robot collapses):     %.3f s wall, real-time factor %.1f\n", best_collapse,
+              sim_s / best_collapse);
+  std::printf("gate outside mj_step: %.1f µs per step\n", 1e6 * (best_gate - best_replay) / static_cast<double>(steps));
+  std::printf("gate / bare mj_step (same inputs replayed): %.2f×\n", best_gate / best_replay);
+  std::printf("gate / bare mj_step (old: zero torques, collapse): %.2f×\n", best_gate / best_collapse);
   if (eval_cases > 0) bench_eval_scaling(gate, eval_dir, eval_cases);
   return 0;
 }

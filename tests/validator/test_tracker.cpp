@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "han/validator/gate.h"
+#include "mujoco_env.h"
 #include "stage2_run.h"
 #include "tracking_reference.h"
 #include "test_gate_util.h"
@@ -92,6 +93,29 @@ TEST(Tracker, UnstableSimulationIsAFailureNotACrash) {
   ASSERT_TRUE(r.ok());
   EXPECT_FALSE(r->survived);
   EXPECT_EQ(r->fall_reason.rfind("unstable_", 0), 0u) << r->fall_reason;
+}
+
+// bench_validator's fair baseline: the inputs a gate run applied, replayed with plain mj_step on a fresh
+// mjData, give the run's trajectory bit for bit (so the bare loop does the same contact work).
+TEST(Stage2Inputs, ReplayWithMjStepReproducesTheRun) {
+  const Gate& gate = testing::default_gate();
+  Stage2Inputs in;
+  GateOptions o;
+  o.keep_series = false;
+  o.record_inputs = &in;
+  auto r = gate.run(feasible("walk_0.5", 1.5), o);
+  ASSERT_TRUE(r.ok()) << r.error().detail;
+  ASSERT_GT(in.steps(), 500);
+  EXPECT_EQ(in.steps(), std::lround(r->sim_seconds / gate.robot().model->opt.timestep));
+  const std::unique_ptr<mjModel, ModelDeleter> copy(mj_copyModel(nullptr, gate.robot().model.get()));
+  mjModel* m = copy.get();
+  DataPtr d = make_data(m);
+  ASSERT_TRUE(replay_stage2_inputs(m, d.get(), in).ok());
+  EXPECT_EQ(std::vector<double>(d->qpos, d->qpos + m->nq), in.qpos_end);
+  EXPECT_EQ(std::vector<double>(d->qvel, d->qvel + m->nv), in.qvel_end);
+  Stage2Inputs wrong = in;
+  wrong.xfrc_root.pop_back();
+  EXPECT_EQ(replay_stage2_inputs(m, d.get(), wrong).error().code, "replay_mismatch");
 }
 
 TEST(TrackerConfig, RoundTripsThroughJson) {

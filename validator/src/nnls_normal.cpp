@@ -123,7 +123,9 @@ NnlsStatus NnlsSolver::solve_normal(const Eigen::MatrixXd& G, const Eigen::Vecto
       chol_solve(h);
     }
     for (int k = 0; k < np_; ++k) x[pidx_[k]] = std::max(0.0, z_[pidx_[k]]);
-    for (int j = 0; j < n; ++j) w_[j] = h[j] - G.col(j).dot(x);  // G symmetric
+    // The dual, G symmetric; only the variables outside the passive set are read before the next update.
+    for (int j = 0; j < n; ++j)
+      if (!passive_[j]) w_[j] = h[j] - G.col(j).dot(x);
   }
   for (int j = 0; j < n; ++j) st.objective += x[j] * (0.5 * G.col(j).dot(x) - h[j]);
   return st;

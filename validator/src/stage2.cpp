@@ -49,8 +49,8 @@ std::unique_ptr<mjModel, ModelDeleter> copy_model(const mjModel* m) {
 class Simulation {
  public:
   Simulation(const Robot& robot, const mjModel* m, const TrackingReference& ref, TrackingController& ctl,
-             const FallCriterion& fall, double fps)
-      : robot_(robot), model_(copy_model(m)), m_(model_.get()), ref_(ref), ctl_(ctl), fall_(fall),
+             const FallCriterion& fall, double fps, Stage2Inputs* record)
+      : record_(record), robot_(robot), model_(copy_model(m)), m_(model_.get()), ref_(ref), ctl_(ctl), fall_(fall),
         metrics_(robot, m_, ref, fps), d_(make_data(m_)), base_damping_(m->dof_damping, m->dof_damping + m->nv) {
     for (int a = 0; a < m_->nu; ++a) {
       const bool joint = m_->actuator_trntype[a] == mjTRN_JOINT;
@@ -74,7 +74,9 @@ class Simulation {
       ctl_.compute(m_, d_.get(), step, out_);
       apply(out_);
       metrics_.command(out_);
+      if (record_ != nullptr) record_step();
       mj_step2(m_, d_.get());
+      if (record_ != nullptr) record_end();
       metrics_.received(d_.get(), out_);
       if (std::string why = new_warning(d_.get(), warnings_); !why.empty()) {
         res_.fall_reason = why;
@@ -100,6 +102,30 @@ class Simulation {
     mju_copy(d_->qvel, ref_.qvel_at(0), m_->nv);
     for (int w = 0; w < mjNWARNING; ++w) warnings_[w] = d_->warning[w].number;
     ctl_.reset(m_, ref_);
+    if (record_ != nullptr) {
+      *record_ = Stage2Inputs{};
+      record_->nq = m_->nq;
+      record_->nv = m_->nv;
+      record_->nu = m_->nu;
+      record_->root_body = root_body_;
+      record_->qpos0.assign(d_->qpos, d_->qpos + m_->nq);
+      record_->qvel0.assign(d_->qvel, d_->qvel + m_->nv);
+    }
+  }
+
+  // The state the last mj_step2 left (the next mj_step1 normalises the root quaternion in place, which a
+  // replay's last mj_step does not reach).
+  void record_end() {
+    record_->qpos_end.assign(d_->qpos, d_->qpos + m_->nq);
+    record_->qvel_end.assign(d_->qvel, d_->qvel + m_->nv);
+  }
+
+  // What apply() left for mj_step2: everything of the step's inputs that is not the state itself.
+  void record_step() {
+    record_->ctrl.insert(record_->ctrl.end(), d_->ctrl, d_->ctrl + m_->nu);
+    record_->dof_damping.insert(record_->dof_damping.end(), m_->dof_damping, m_->dof_damping + m_->nv);
+    const double* xfrc = d_->xfrc_applied + 6 * root_body_;
+    record_->xfrc_root.insert(record_->xfrc_root.end(), xfrc, xfrc + 6);
   }
 
   // Commands as given, the controller's damping on each actuated dof (qfrc_passive recomputed, so the
@@ -123,6 +149,7 @@ class Simulation {
     }
   }
 
+  Stage2Inputs* record_;
   const Robot& robot_;
   std::unique_ptr<mjModel, ModelDeleter> model_;
   mjModel* m_;
@@ -142,14 +169,36 @@ class Simulation {
 }  // namespace
 
 Result<Stage2Result> run_stage2(const Robot& robot, const mjModel* m, const TrackingReference& ref,
-                                TrackingController& controller, const FallCriterion& fall, double fps) {
+                                TrackingController& controller, const FallCriterion& fall, double fps,
+                                Stage2Inputs* record) {
   if (ref.samples() < 2 || ref.nq != m->nq || ref.nv != m->nv) {
     return make_error("reference_invalid", "reference does not match the model", "reference");
   }
   return guarded_mujoco("simulation_failed", "stage2", [&]() -> Result<Stage2Result> {
-    Simulation sim(robot, m, ref, controller, fall, fps);
+    Simulation sim(robot, m, ref, controller, fall, fps, record);
     return sim.run();
   });
+}
+
+Status replay_stage2_inputs(mjModel* m, mjData* d, const Stage2Inputs& in) {
+  const auto steps = static_cast<std::size_t>(in.steps());
+  const bool sizes = m->nq == in.nq && m->nv == in.nv && m->nu == in.nu && in.root_body >= 0 &&
+                     in.root_body < m->nbody && in.qpos0.size() == static_cast<std::size_t>(in.nq) &&
+                     in.qvel0.size() == static_cast<std::size_t>(in.nv) &&
+                     in.dof_damping.size() == steps * static_cast<std::size_t>(in.nv) &&
+                     in.xfrc_root.size() == steps * 6;
+  if (!sizes) return make_error("replay_mismatch", "recorded inputs do not match the model", "inputs");
+  mj_resetData(m, d);
+  mju_copy(d->qpos, in.qpos0.data(), in.nq);
+  mju_copy(d->qvel, in.qvel0.data(), in.nv);
+  double* xfrc = d->xfrc_applied + 6 * in.root_body;
+  for (std::size_t s = 0; s < steps; ++s) {
+    mju_copy(d->ctrl, in.ctrl.data() + s * static_cast<std::size_t>(in.nu), in.nu);
+    mju_copy(m->dof_damping, in.dof_damping.data() + s * static_cast<std::size_t>(in.nv), in.nv);
+    mju_copy(xfrc, in.xfrc_root.data() + 6 * s, 6);
+    mj_step(m, d);
+  }
+  return Unit{};
 }
 
 }  // namespace han::validator

@@ -17,8 +17,9 @@ namespace han::validator {
 /// joint damping is set on it each step); actuator commands are applied as given, so `m` should have
 /// ctrllimited/forcelimited off for the limit to bind the received torque (the gate's model has).
 /// Numerical instability (d->warning) is a failure, not an error; a MuJoCo error becomes
-/// Error{"simulation_failed"}.
+/// Error{"simulation_failed"}. `record`, when given, receives what each step applied (Stage2Inputs).
 Result<Stage2Result> run_stage2(const Robot& robot, const mjModel* m, const TrackingReference& ref,
-                                TrackingController& controller, const FallCriterion& fall, double fps);
+                                TrackingController& controller, const FallCriterion& fall, double fps,
+                                Stage2Inputs* record = nullptr);
 
 }  // namespace han::validator

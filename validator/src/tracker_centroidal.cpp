@@ -1,6 +1,7 @@
 #include "tracker_centroidal.h"
 
 #include <cmath>
+#include <vector>
 
 namespace han::validator {
 namespace {
@@ -45,8 +46,17 @@ void solve3(const double a[9], const double b[3], double x[3]) {
 Centroidal centroidal_state(const mjModel* m, const mjData* d) {
   Centroidal c;
   mju_copy3(c.com.data(), d->subtree_com);
+  // Each body's CoM velocity once (the momentum below needs them again, relative to the CoM velocity).
+  constexpr int kStackBodies = 64;
+  double stack_v[3 * kStackBodies];
+  std::vector<double> heap_v;
+  double* vel = stack_v;
+  if (m->nbody > kStackBodies) {
+    heap_v.resize(3 * static_cast<std::size_t>(m->nbody));
+    vel = heap_v.data();
+  }
   for (int b = 1; b < m->nbody; ++b) {
-    double v[3];
+    double* v = vel + 3 * b;
     body_com_velocity(m, d, b, v);
     mju_addToScl3(c.com_vel.data(), v, m->body_mass[b]);
     c.mass += m->body_mass[b];
@@ -55,10 +65,9 @@ Centroidal centroidal_state(const mjModel* m, const mjData* d) {
   double momentum[3] = {0, 0, 0};
   for (int b = 1; b < m->nbody; ++b) {
     const double mb = m->body_mass[b];
-    double r[3], u[3], v[3], ib[9], l[3];
+    double r[3], u[3], ib[9], l[3];
     mju_sub3(r, d->xipos + 3 * b, c.com.data());
-    body_com_velocity(m, d, b, v);
-    mju_sub3(u, v, c.com_vel.data());
+    mju_sub3(u, vel + 3 * b, c.com_vel.data());
     world_inertia(d->ximat + 9 * b, m->body_inertia + 3 * b, ib);
     mju_cross(l, r, u);
     mju_addToScl3(momentum, l, mb);

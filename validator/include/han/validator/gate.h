@@ -46,6 +46,9 @@ struct GateOptions {
   /// Overrides tracker.assist_budget (0 = pure physics); finite, 0 ≤ B ≤ 10, else `assist_budget_invalid`.
   std::optional<double> assist_budget;
   bool keep_series = true;              ///< keep the per-frame series (for --report)
+  /// When set, stage 2 records into it what it applied to MuJoCo each step (benchmarks: the same physics
+  /// replayed with a bare mj_step loop). Not part of the result; costs a copy of the inputs per step.
+  Stage2Inputs* record_inputs = nullptr;
 };
 
 /// Stage-1 numbers the verdict and the report use.
