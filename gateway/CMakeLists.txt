@@ -18,9 +18,6 @@ target_link_libraries(han_gateway PUBLIC han::eip712 han::validator han::registr
 
 file(GLOB HAN_HANCTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hanctl/*.cpp)
 add_executable(hanctl ${HAN_HANCTL_SOURCES})
-# Unity builds (scripts/sanitize.sh): these two define file-local helpers (now_s, slurp_file, take) that
-# other hanctl files define too, so they compile on their own.
-set_source_files_properties(hanctl/cli_demo.cpp hanctl/cli_log.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(hanctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/hanctl)
 target_link_libraries(hanctl PRIVATE han::gateway han::eip712 han::validator han::validator_zoo han::validator_eval
                                      han::registry han::chain CLI11::CLI11

@@ -46,18 +46,13 @@ han::gateway::GatewayHandle open(const ApiKeyOptions& o) {
   return std::move(*gw);
 }
 
-std::uint64_t now_s() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::seconds>(
-                                        std::chrono::system_clock::now().time_since_epoch()).count());
-}
-
 void create(const ApiKeyOptions& o) {
   const auto role = parse_role(o.role);
   if (!role) throw ExitError{2, "--role must be ingest, indexer, auditor or admin"};
   auto gw = open(o);
   const std::string id = o.id.empty() ? "key-" + random_hex(6) : o.id;
   std::string secret = "han_" + random_hex(32);
-  const auto added = gw.registry->add_api_key(id, *role, secret, now_s());
+  const auto added = gw.registry->add_api_key(id, *role, secret, unix_now_s());
   if (!added) {
     han::secure_wipe(secret.data(), secret.size());
     throw ExitError{2, describe(added.error())};

@@ -18,23 +18,12 @@ namespace {
 using nlohmann::json;
 using han::registry::Registry;
 
-template <typename T>
-T take(han::Result<T> r, int code = 1) {
-  if (!r) throw ExitError{code, describe(r.error())};
-  return std::move(r).value();
-}
-
 struct ChainOptions {
   std::string db, rpc, keystore, password_file, vault, credits;
   std::vector<std::string> oracle_keystores, oracle_password_files;
   std::uint64_t confirmations = 2;
   unsigned timeout_s = 120, resend_after_s = 30;
 };
-
-std::uint64_t unix_now() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
-}
 
 // The registry as it was created: its recorded domain and pinned ledger config (a reopen with other values
 // is refused, and publishing must not need the gateway's config file).
@@ -62,15 +51,15 @@ json publication_json(const han::registry::Publication& p) {
 // newest one the gateway already signed (co-signed by its quorum).
 han::registry::StoredCheckpoint checkpoint_to_publish(Registry& reg, const std::vector<han::PrivateKey>& oracles) {
   if (oracles.empty()) {
-    auto latest = take(reg.latest_checkpoint());
+    auto latest = take(reg.latest_checkpoint(), 1);
     if (!latest) throw ExitError{1, "the registry has no signed checkpoint yet (or give --oracle-keystore)"};
     return *latest;
   }
-  return take(reg.make_checkpoint(unix_now(), [&](const han::Bytes32& digest) {
+  return take(reg.make_checkpoint(unix_now_s(), [&](const han::Bytes32& digest) {
     std::vector<han::Signature> sigs;
     for (const auto& k : oracles) sigs.push_back(han::sign_digest(k, digest));
     return han::Result<std::vector<han::Signature>>(sigs);
-  }));
+  }), 1);
 }
 
 void publish(const ChainOptions& o) {
@@ -86,15 +75,15 @@ void publish(const ChainOptions& o) {
   han::chain::PublisherConfig pc;
   pc.confirmations = o.confirmations;
   pc.resend_after = std::chrono::seconds(o.resend_after_s);
-  auto publisher = take(han::chain::Publisher::create(*reg, rpc, sender, pc));
-  if (auto s = publisher.resume(unix_now()); !s) throw ExitError{1, describe(s.error())};  // after a crash
+  auto publisher = take(han::chain::Publisher::create(*reg, rpc, sender, pc), 1);
+  if (auto s = publisher.resume(unix_now_s()); !s) throw ExitError{1, describe(s.error())};  // after a crash
 
   const auto checkpoint = checkpoint_to_publish(*reg, oracles);
   const std::uint64_t size = checkpoint.checkpoint.tree_size;
   std::cerr << "chain publish: checkpoint " << size << " root " << checkpoint.checkpoint.root_hash.hex() << "\n";
-  take(publisher.publish(checkpoint, unix_now()));
-  take(publisher.wait_final(size, std::chrono::seconds(o.timeout_s)));
-  const auto p = take(reg->publication(size)).value();
+  take(publisher.publish(checkpoint, unix_now_s()), 1);
+  take(publisher.wait_final(size, std::chrono::seconds(o.timeout_s)), 1);
+  const auto p = take(reg->publication(size), 1).value();
   std::cout << publication_json(p).dump(2) << "\n";
   if (p.status != han::registry::PublicationStatus::confirmed)
     throw ExitError{1, "checkpoint " + std::to_string(size) + " reverted on chain (transaction " + p.tx_hash->hex() + ")"};
@@ -109,7 +98,7 @@ void index(const ChainOptions& o) {
   ic.confirmations = o.confirmations;
   if (!o.vault.empty()) ic.ve_vault = take(han::Address::parse(o.vault), 2);
   if (!o.credits.empty()) ic.credit_manager = take(han::Address::parse(o.credits), 2);
-  const auto r = take(han::chain::index_chain_events(rpc, *reg, ic));
+  const auto r = take(han::chain::index_chain_events(rpc, *reg, ic), 1);
   std::cout << json{{"from_block", r.from_block}, {"to_block", r.to_block}, {"ve_events", r.ve_events},
                     {"purchases", r.purchases}}.dump(2)
             << "\n";
@@ -118,8 +107,8 @@ void index(const ChainOptions& o) {
 void status(const ChainOptions& o) {
   auto reg = take(Registry::open_read_only(o.db), 2);
   json out = json::array();
-  for (const auto& cp : take(reg->checkpoints())) {
-    if (auto p = take(reg->publication(cp.checkpoint.tree_size))) out.push_back(publication_json(*p));
+  for (const auto& cp : take(reg->checkpoints(), 1)) {
+    if (auto p = take(reg->publication(cp.checkpoint.tree_size), 1)) out.push_back(publication_json(*p));
   }
   std::cout << out.dump(2) << "\n";
 }

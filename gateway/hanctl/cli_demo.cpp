@@ -30,17 +30,6 @@ struct DemoOptions {
   std::string task = "walk_forward";
 };
 
-std::uint64_t now_s() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
-}
-
-template <typename T>
-T take(han::Result<T> r, const std::string& what) {
-  if (!r) throw ExitError{2, what + ": " + describe(r.error())};
-  return std::move(*r);
-}
-
 // The development contributor wallet and capture device: keys derived from a random seed kept (0600) in
 // the private folder, so every run submits as the same contributor through the same device.
 struct DevIdentities {
@@ -56,20 +45,20 @@ DevIdentities dev_identities(const hg::GatewayPaths& paths) {
     write_new_private_file(seed_file, han::to_hex(raw));
     han::secure_wipe(raw.data(), raw.size());
   }
-  const std::string seed = take(hg::read_private_file(seed_file), "demo seed");
+  const std::string seed = take(hg::read_private_file(seed_file), 2, "demo seed");
   auto derive = [&](std::string_view role) {
-    return take(han::PrivateKey::from_bytes(han::keccak256(seed + ":" + std::string(role)).view()), "demo key");
+    return take(han::PrivateKey::from_bytes(han::keccak256(seed + ":" + std::string(role)).view()), 2, "demo key");
   };
   return {derive("contributor"), derive("device")};
 }
 
 // The device is bound once; a later run finds the binding.
 void bind_device(han::registry::Registry& reg, const DevIdentities& ids) {
-  const auto bound = take(reg.device_contributor(ids.device.address()), "device lookup");
+  const auto bound = take(reg.device_contributor(ids.device.address()), 2, "device lookup");
   if (bound && *bound == ids.contributor.address()) return;
-  const han::eip712::DeviceBinding b{ids.device.address(), ids.contributor.address(), now_s()};
+  const han::eip712::DeviceBinding b{ids.device.address(), ids.contributor.address(), unix_now_s()};
   const auto sig = han::sign_digest(ids.contributor, han::eip712::digest(b, reg.config().domain));
-  take(reg.bind_device(b, sig), "binding the development device");
+  take(reg.bind_device(b, sig), 2, "binding the development device");
 }
 
 // The request an ingestion pipeline would send: the motion, the device's EpisodeSubmission signature and
@@ -77,9 +66,9 @@ void bind_device(han::registry::Registry& reg, const DevIdentities& ids) {
 json episode_request(const DemoOptions& o, const hg::Pipeline& p, const DevIdentities& ids) {
   han::validator::MotionLimits limits;
   limits.expected_joints = static_cast<int>(p.gate().robot().profile.joints.size());
-  const auto motion = take(han::validator::read_motion_file(o.motion, std::nullopt, std::nullopt, limits), o.motion);
+  const auto motion = take(han::validator::read_motion_file(o.motion, std::nullopt, std::nullopt, limits), 2, o.motion);
   const han::eip712::EpisodeSubmission s{han::validator::episode_hash(motion), ids.contributor.address(),
-                                         han::eip712::task_id(o.task), now_s()};
+                                         han::eip712::task_id(o.task), unix_now_s()};
   json scores = json::object();
   for (const auto& [name, w] : p.config().quality.score_weights) scores[name] = 0.87;
   json r = {{"robot", p.config().robot},
@@ -101,8 +90,8 @@ json episode_request(const DemoOptions& o, const hg::Pipeline& p, const DevIdent
 }
 
 void run_demo(const DemoOptions& o) {
-  const auto config = take(hg::load_gateway_config(o.config), "configuration");
-  auto gw = take(hg::open_gateway(o.data_dir, config), "cannot open the gateway in " + o.data_dir);
+  const auto config = take(hg::load_gateway_config(o.config), 2, "configuration");
+  auto gw = take(hg::open_gateway(o.data_dir, config), 2, "cannot open the gateway in " + o.data_dir);
   for (const auto& note : gw.notes) std::cerr << "demo: " << note << "\n";
   const DevIdentities ids = dev_identities(gw.paths);
   bind_device(*gw.registry, ids);
@@ -110,9 +99,9 @@ void run_demo(const DemoOptions& o) {
   if (a.status != 200 && a.status != 201) {
     throw ExitError{1, "the gateway answered " + std::to_string(a.status) + ": " + a.body.dump()};
   }
-  const auto digest = take(han::Bytes32::from_hex(a.body["digest"].get<std::string>()), "digest");
-  const auto sig = take(han::Signature::from_hex(a.body["signatures"][0].get<std::string>()), "signature");
-  const auto signer = take(han::recover_signer(digest, sig), "signature");
+  const auto digest = take(han::Bytes32::from_hex(a.body["digest"].get<std::string>()), 2, "digest");
+  const auto sig = take(han::Signature::from_hex(a.body["signatures"][0].get<std::string>()), 2, "signature");
+  const auto signer = take(han::recover_signer(digest, sig), 2, "signature");
   if (signer.checksummed() != gw.oracle_address) throw ExitError{1, "the attestation does not recover the oracle"};
   json out = a.body;
   out["status"] = a.status;

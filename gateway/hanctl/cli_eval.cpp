@@ -42,14 +42,6 @@ struct EvalOptions {
   std::string config = hv::default_gate_config_path();
 };
 
-std::string slurp_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ExitError{1, "cannot read " + path};
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 // A one-line bar redrawn in place on stderr.
 void draw_progress(std::size_t done, std::size_t total, double elapsed_s) {
   constexpr int kWidth = 30;
@@ -67,7 +59,7 @@ hv::EvalLoadOptions load_options(const EvalOptions& o) {
   lo.max_windows = o.max_windows;
   lo.fakes = o.fakes;
   if (!o.labels.empty()) {
-    auto labels = hv::parse_eval_labels(slurp_file(o.labels));
+    auto labels = hv::parse_eval_labels(read_input(o.labels));
     if (!labels) throw ExitError{1, describe(labels.error())};
     lo.labels = std::move(*labels);
   }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "key_files.h"
 #include "han/gateway/log_json.h"
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
@@ -24,18 +25,8 @@ using han::Bytes32;
 using nlohmann::json;
 namespace merkle = han::registry::merkle;
 
-[[noreturn]] void fail(int code, const han::Error& e) {
-  throw ExitError{code, e.code + (e.field.empty() ? "" : " (" + e.field + ")") + ": " + e.detail};
-}
-
-template <typename T>
-T take(han::Result<T> r, int code = 2) {
-  if (!r) fail(code, r.error());
-  return std::move(r).value();
-}
-
 std::unique_ptr<han::registry::Registry> open_db(const std::string& path) {
-  return take(han::registry::Registry::open_read_only(path));
+  return take(han::registry::Registry::open_read_only(path), 2);
 }
 
 struct Options {
@@ -48,32 +39,24 @@ struct Options {
 
 void print_root(const Options& o) {
   auto reg = open_db(o.db);
-  const std::uint64_t size = o.size ? *o.size : take(reg->log_size());
-  std::cout << json{{"tree_size", size}, {"root", take(reg->log_root(size)).hex()}}.dump(2) << "\n";
+  const std::uint64_t size = o.size ? *o.size : take(reg->log_size(), 2);
+  std::cout << json{{"tree_size", size}, {"root", take(reg->log_root(size), 2).hex()}}.dump(2) << "\n";
 }
 
 void prove(const Options& o) {
   auto reg = open_db(o.db);
   if (o.index) {
-    const auto p = take(reg->inclusion_proof(*o.index, o.size));
+    const auto p = take(reg->inclusion_proof(*o.index, o.size), 2);
     // The same document GET /v1/log/proof/inclusion serves (han/gateway/log_json.h).
-    std::cout << han::gateway::inclusion_proof_json(p, take(reg->log_root(p.tree_size))).dump(2) << "\n";
+    std::cout << han::gateway::inclusion_proof_json(p, take(reg->log_root(p.tree_size), 2)).dump(2) << "\n";
     return;
   }
   if (!o.from || !o.to) throw ExitError{2, "give --index I, or --from M --to N"};
-  const auto proof = take(reg->consistency_proof(*o.from, *o.to));
-  std::cout << han::gateway::consistency_proof_json(*o.from, *o.to, take(reg->log_root(*o.from)),
-                                                    take(reg->log_root(*o.to)), proof)
+  const auto proof = take(reg->consistency_proof(*o.from, *o.to), 2);
+  std::cout << han::gateway::consistency_proof_json(*o.from, *o.to, take(reg->log_root(*o.from), 2),
+                                                    take(reg->log_root(*o.to), 2), proof)
                    .dump(2)
             << "\n";
-}
-
-std::string slurp_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ExitError{2, "cannot read " + path};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // The roots the auditor trusts, by tree size: --root/--root1/--root2, and signed checkpoints from --signer.
@@ -115,10 +98,10 @@ TrustedRoots trusted_roots(const Options& o, std::uint64_t size_a, std::uint64_t
     if (auto s = han::registry::check_oracle_set(set); !s) throw ExitError{2, "--oracles/--quorum: " + describe(s.error())};
   }
   for (const auto& file : o.checkpoints) {
-    auto cp = signer ? han::registry::verify_checkpoint_document(slurp_file(file), *signer)
-                     : han::registry::verify_checkpoint_document(slurp_file(file), set);
-    if (!cp) fail(1, cp.error());
-    t.add(cp->tree_size, cp->root, file);
+    const auto cp = take(signer ? han::registry::verify_checkpoint_document(read_input(file), *signer)
+                                : han::registry::verify_checkpoint_document(read_input(file), set),
+                         1);
+    t.add(cp.tree_size, cp.root, file);
   }
   return t;
 }
@@ -144,10 +127,8 @@ han::Status verify_doc(const Options& o, const han::registry::ConsistencyProofDo
 }
 
 void verify(const Options& o) {
-  auto doc = han::registry::parse_proof_document(slurp_file(o.proof_file));
-  if (!doc) fail(2, doc.error());
-  const han::Status s = std::visit([&](const auto& p) { return verify_doc(o, p); }, *doc);
-  if (!s) fail(1, s.error());
+  const auto doc = take(han::registry::parse_proof_document(read_input(o.proof_file)), 2);
+  take(std::visit([&](const auto& p) { return verify_doc(o, p); }, doc), 1);
   std::cout << "ok\n";
 }
 
@@ -184,7 +165,7 @@ std::vector<han::registry::AckedAppend> read_acked(const std::string& path) {
 }
 
 void db_check(const Options& o) {
-  const auto report = take(han::registry::check_integrity(o.db, read_acked(o.acked_file)));
+  const auto report = take(han::registry::check_integrity(o.db, read_acked(o.acked_file)), 2);
   for (const auto& f : report.failures) std::cerr << "FAIL " << f << "\n";
   if (!report.ok()) throw ExitError{1, std::to_string(report.failures.size()) + " check(s) failed"};
   std::cout << "ok: log size " << report.log_size << ", all checks passed\n";

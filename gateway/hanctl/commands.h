@@ -1,8 +1,12 @@
 // hanctl subcommand groups. Each group lives in its own file and adds its subcommands to the app.
 #pragma once
 
+#include <chrono>
+#include <cstdint>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -43,6 +47,21 @@ struct ExitError {
   int code;
   std::string message;
 };
+
+/// The value of a library result, or an ExitError with `code` and the error described (after
+/// "`context`: " when a context is given). One helper for every subcommand group, so that every hanctl
+/// error reads the same way.
+template <typename T>
+T take(han::Result<T> r, int code, std::string_view context = {}) {
+  if (!r) throw ExitError{code, (context.empty() ? "" : std::string(context) + ": ") + describe(r.error())};
+  return std::move(r).value();
+}
+
+/// Seconds since the Unix epoch: the time stamps hanctl gives bindings, API keys and checkpoints.
+inline std::uint64_t unix_now_s() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
 
 /// A comma-separated list of addresses (--oracles A,B,C); exits 2 naming `option` on a bad one.
 inline std::vector<han::Address> parse_address_list(const std::string& list, const std::string& option) {

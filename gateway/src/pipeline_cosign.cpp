@@ -15,7 +15,6 @@ namespace han::gateway {
 namespace {
 
 using nlohmann::json;
-using namespace submit_steps;
 
 Answer refuse(int status, const std::string& code, const std::string& detail, const std::string& field) {
   return error_answer(status, code, detail, field);
@@ -108,6 +107,7 @@ Result<eip712::MotionAttestation> proposed_attestation(const Pipeline::Impl& p, 
 }  // namespace
 
 Answer Pipeline::cosign_attestation(const nlohmann::json& body) const {
+  using namespace submit_steps;  // the submit path's steps, re-run on the leader's request
   const Impl& p = *impl_;
   if (!is_cosigner()) return refuse(409, "not_cosigner", "this node is not a co-signer", "");
   auto digest = digest_field(body);

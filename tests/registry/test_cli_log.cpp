@@ -98,7 +98,7 @@ TEST_F(CliTest, VerifyNeedsATrustedRootAndIntegralFields) {
     write("bad.json", bad.dump());
     const CliRun r = hanctl("log verify --proof " + dir.file("bad.json") + " --root " + root7);
     EXPECT_EQ(r.code, 2) << key;
-    EXPECT_NE(r.out.find(std::string("invalid_proof_document (") + key + ")"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(std::string("invalid_proof_document at ") + key), std::string::npos) << r.out;
     bad[key] = -1;
     write("bad.json", bad.dump());
     EXPECT_EQ(hanctl("log verify --proof " + dir.file("bad.json") + " --root " + root7).code, 2) << key;
