@@ -38,6 +38,17 @@ if((HAN_SANITIZE OR HAN_SANITIZE_THREAD) AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU
   add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
+# han_compiles_asio(TARGET): for the targets whose sources include Boost.Asio (the HTTP server, the chain
+# client's HTTP, the tests' HTTP client). GCC 12 warns under -fsanitize=thread (-Wtsan, an error with
+# -Werror) that ThreadSanitizer does not model std::atomic_thread_fence, which Asio's scheduler calls
+# (executor_op.hpp); TSan then sees that fence's ordering as none at all, which could only show a race
+# that is not there, never hide one. Off for these targets only, so a fence in our own code still fails.
+function(han_compiles_asio target)
+  if(HAN_SANITIZE_THREAD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-tsan)
+  endif()
+endfunction()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SECP256K1 REQUIRED IMPORTED_TARGET libsecp256k1)
 pkg_check_modules(CRYPTOPP REQUIRED IMPORTED_TARGET libcrypto++)

@@ -33,5 +33,6 @@ target_include_directories(han_gateway_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/http)
 target_link_libraries(han_gateway_http PUBLIC han::gateway han::registry han::validator nlohmann_json::nlohmann_json
                                        PRIVATE prometheus-cpp::core spdlog::spdlog Boost::headers Threads::Threads)
+han_compiles_asio(han_gateway_http)
 target_link_libraries(hanctl PRIVATE han::gateway_http)
 # --- end HTTP server ---

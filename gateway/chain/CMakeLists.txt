@@ -17,3 +17,4 @@ target_include_directories(han_chain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(han_chain PUBLIC han::eip712 han::registry nlohmann_json::nlohmann_json
                                 PRIVATE Boost::boost Threads::Threads)
+han_compiles_asio(han_chain)

@@ -28,6 +28,7 @@ add_dependencies(chain_e2e_tests hanctl)
 # Issue 8 must-show: three `hanctl serve` processes (a leader, two co-signers; m = 2) on one hardhat node.
 han_add_chain_test(quorum_e2e_tests test_quorum_e2e.cpp)
 target_link_libraries(quorum_e2e_tests PRIVATE han::validator Boost::headers)
+han_compiles_asio(quorum_e2e_tests)
 target_compile_definitions(quorum_e2e_tests PRIVATE HAN_HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(quorum_e2e_tests hanctl)
 

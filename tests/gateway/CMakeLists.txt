@@ -13,6 +13,7 @@ add_dependencies(hanctl_zoo_tests hanctl)
 # --- HTTP server (g-http) ---
 # The transport in-process on a real socket with a real registry (episode work: a controllable backend).
 han_add_gtest(http_server_tests SOURCES test_http_server.cpp LIBS han::gateway_http Boost::headers LABELS fast)
+han_compiles_asio(http_server_tests)
 # --- end HTTP server ---
 
 # hanctl on hostile JSON (issue 9): --batch isolation, no echo of unparsable input, duplicate keys.
