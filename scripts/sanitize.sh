@@ -5,7 +5,8 @@
 #     validator (the validator's gate, tracker, zoo and real-motion tests included), the gateway pipeline
 #     tests and seven fuzz-corpus replays, then every test of theirs, every label.
 #  2. TSan (build-tsan/; CI's default too): the programs holding the concurrency tests, then those tests:
-#     the registry's writers and readers, the HTTP server (I/O threads, the validator pool, shutdown).
+#     the registry's writers and readers, the HTTP server (I/O threads, the validator pool, shutdown) and
+#     concurrent copies of one episode through the pipeline (idempotency).
 #     SANITIZE_STAGES picks the stages (default "asan tsan").
 # Both are unity builds at -O1 -g1: one compiler run per 8 sources (the heavy headers, Boost, nlohmann,
 # gtest, MuJoCo, are parsed once per batch; a third of the CPU time of one run per source) and line tables
@@ -44,10 +45,10 @@ if [[ " $stages " == *" asan "* ]]; then
 fi
 
 if [[ " $stages " == *" tsan "* ]]; then
-  tsan_targets="registry_store_tests http_server_tests"
+  tsan_targets="registry_store_tests http_server_tests gateway_pipeline_accept_tests"
   BUILD_DIR=build-tsan BUILD_TARGETS="$tsan_targets" stage "TSan build" \
     bash scripts/build.sh -DHAN_SANITIZE_THREAD=ON "${flags[@]}"
   # Tests of programs not built here are listed by CTest as <target>_NOT_BUILT; the filter skips them.
   stage "TSan tests" ctest --test-dir build-tsan --output-on-failure -j2 \
-    -R '^(Concurrency\.|HttpServerTest\.)'
+    -R '^(Concurrency\.|HttpServerTest\.|PipelineAccept\.ConcurrentCopies)'
 fi
