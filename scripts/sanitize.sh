@@ -3,7 +3,8 @@
 # docs/hardening.md, "Sanitizers in CI"):
 #  1. ASan + UBSan + LeakSanitizer (build-asan/; CI's default): the test programs of eip712, registry and
 #     validator (the validator's gate, tracker, zoo and real-motion tests included), the gateway pipeline
-#     tests, seven fuzz-corpus replays, hanctl with its crypto and zoo tests, the HTTP server tests, and
+#     tests, seven fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo, hostile JSON, log/db on both
+#     backends, hash-motion), the HTTP server tests, and
 #     three node tests that drive build-asan's hanctl, then every test of theirs, every label.
 #  2. TSan (build-tsan/; CI's default too): the programs holding the concurrency tests, then those tests:
 #     the registry's writers and readers, the HTTP server (I/O threads, the validator pool, shutdown) and
@@ -27,16 +28,17 @@ stage() {  # stage NAME COMMAND...: runs it and prints its wall time (CI logs sh
 }
 
 if [[ " $stages " == *" asan "* ]]; then
-  # Not yet here (built under ASan, not yet seen passing to the end on the shared machine): the other CLI
-  # test programs (hostile JSON, registry log/db, motion, gate, eval), the other node tests, the chain
-  # tests, gateway_pipeline_accept_tests, the http and episode corpus replays.
+  # Not yet here (built under ASan, not yet seen passing to the end on the shared machine): test_gate_cli,
+  # test_eval, the other node tests, the chain tests, gateway_pipeline_accept_tests, the http and episode
+  # corpus replays.
   asan_targets="eip712_core_tests eip712_typed_data_tests registry_merkle_tests registry_store_tests
     registry_file_tests registry_crash_child registry_crash_tests registry_multi_writer_tests test_robot_profile
     test_robot_fidelity test_robot_stand validator_motion_io_tests validator_motion_resample_tests
     validator_nnls_tests validator_stage1_tests test_stage1_fit test_tracker test_gate test_determinism test_zoo
     test_zoo_confusion test_real_motion gateway_pipeline_tests fuzz_corpus_motion_csv fuzz_corpus_motion_json
     fuzz_corpus_typed_data fuzz_corpus_keystore fuzz_corpus_abi fuzz_corpus_rlp fuzz_corpus_merkle_proof
-    hanctl hanctl_crypto_tests hanctl_zoo_tests http_server_tests"
+    hanctl hanctl_crypto_tests hanctl_zoo_tests hanctl_hostile_json_tests registry_cli_tests
+    validator_motion_cli_tests http_server_tests"
   BUILD_DIR=build-asan BUILD_TARGETS="$asan_targets" stage "ASan + UBSan build" \
     bash scripts/build.sh -DHAN_SANITIZE=ON "${flags[@]}"
   # CTest lists the cases of gtest programs not built here as <target>_NOT_BUILT; the other tests of
