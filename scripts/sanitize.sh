@@ -3,8 +3,8 @@
 # docs/hardening.md, "Sanitizers in CI"):
 #  1. ASan + UBSan + LeakSanitizer (build-asan/; CI's default): the test programs of eip712, registry and
 #     validator (the validator's gate, tracker, zoo and real-motion tests included), the gateway pipeline
-#     tests, seven fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo, hostile JSON, log/db on both
-#     backends, hash-motion), the HTTP server tests, and
+#     tests (accept paths included), the nine fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo,
+#     hostile JSON, log/db on both backends, hash-motion, validate, eval), the HTTP server tests, and
 #     three node tests that drive build-asan's hanctl, then every test of theirs, every label.
 #  2. TSan (build-tsan/; CI's default too): the programs holding the concurrency tests, then those tests:
 #     the registry's writers and readers, the HTTP server (I/O threads, the validator pool, shutdown) and
@@ -28,9 +28,8 @@ stage() {  # stage NAME COMMAND...: runs it and prints its wall time (CI logs sh
 }
 
 if [[ " $stages " == *" asan "* ]]; then
-  # Not yet here (built under ASan, not yet seen passing to the end on the shared machine): test_gate_cli,
-  # test_eval, the other node tests, the chain tests, gateway_pipeline_accept_tests, the http and episode
-  # corpus replays.
+  # Not yet here (not yet seen passing to the end under ASan on the shared machine): the other node tests
+  # and the chain tests (hardhat; contracts_abi_current runs no C++ at all).
   asan_targets="eip712_core_tests eip712_typed_data_tests registry_merkle_tests registry_store_tests
     registry_file_tests registry_crash_child registry_crash_tests registry_multi_writer_tests test_robot_profile
     test_robot_fidelity test_robot_stand validator_motion_io_tests validator_motion_resample_tests
@@ -38,7 +37,8 @@ if [[ " $stages " == *" asan "* ]]; then
     test_zoo_confusion test_real_motion gateway_pipeline_tests fuzz_corpus_motion_csv fuzz_corpus_motion_json
     fuzz_corpus_typed_data fuzz_corpus_keystore fuzz_corpus_abi fuzz_corpus_rlp fuzz_corpus_merkle_proof
     hanctl hanctl_crypto_tests hanctl_zoo_tests hanctl_hostile_json_tests registry_cli_tests
-    validator_motion_cli_tests http_server_tests"
+    validator_motion_cli_tests test_gate_cli test_eval http_server_tests gateway_pipeline_accept_tests
+    fuzz_corpus_http fuzz_corpus_episode"
   BUILD_DIR=build-asan BUILD_TARGETS="$asan_targets" stage "ASan + UBSan build" \
     bash scripts/build.sh -DHAN_SANITIZE=ON "${flags[@]}"
   # CTest lists the cases of gtest programs not built here as <target>_NOT_BUILT; the other tests of
@@ -47,7 +47,7 @@ if [[ " $stages " == *" asan "* ]]; then
   # reports a 4-byte read past a link list inside Debian's hnswlib 0.6.2 (hnswalg.h:214, the SSE prefetch
   # of the next neighbour after the last one; docs/hardening.md, "Findings"), not in our code.
   stage "ASan + UBSan tests" ctest --test-dir build-asan --output-on-failure -j2 \
-    -E '_NOT_BUILT$|^fuzz_corpus_(http|episode)$|^node_(http_idempotency|http_overload|multi_instance_pg|secret_hygiene)_e2e$|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$'
+    -E '_NOT_BUILT$|^node_(http_idempotency|http_overload|multi_instance_pg|secret_hygiene)_e2e$|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$'
 fi
 
 if [[ " $stages " == *" tsan "* ]]; then
