@@ -28,8 +28,7 @@ stage() {  # stage NAME COMMAND...: runs it and prints its wall time (CI logs sh
 }
 
 if [[ " $stages " == *" asan "* ]]; then
-  # Not yet here (not yet seen passing to the end under ASan on the shared machine): node_multi_instance_pg_e2e
-  # and the chain tests (hardhat; contracts_abi_current runs no C++ at all).
+  # Not yet here (not yet seen passing to the end under ASan on the shared machine): the chain tests (hardhat; contracts_abi_current runs no C++ at all).
   asan_targets="eip712_core_tests eip712_typed_data_tests registry_merkle_tests registry_store_tests
     registry_file_tests registry_crash_child registry_crash_tests registry_multi_writer_tests test_robot_profile
     test_robot_fidelity test_robot_stand validator_motion_io_tests validator_motion_resample_tests
@@ -46,7 +45,7 @@ if [[ " $stages " == *" asan "* ]]; then
   # reports a 4-byte read past a link list inside Debian's hnswlib 0.6.2 (hnswalg.h:214, the SSE prefetch
   # of the next neighbour after the last one; docs/hardening.md, "Findings"), not in our code.
   stage "ASan + UBSan tests" ctest --test-dir build-asan --output-on-failure -j2 \
-    -E '_NOT_BUILT$|^node_multi_instance_pg_e2e$|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$'
+    -E '_NOT_BUILT$|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$'
 fi
 
 if [[ " $stages " == *" tsan "* ]]; then
