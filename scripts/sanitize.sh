@@ -5,7 +5,7 @@
 #     validator (the validator's gate, tracker, zoo and real-motion tests included), the gateway pipeline
 #     tests (accept paths included), the nine fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo,
 #     hostile JSON, log/db on both backends, hash-motion, validate, eval), the HTTP server tests, and
-#     three node tests that drive build-asan's hanctl, then every test of theirs, every label.
+#     the node tests (they drive build-asan's hanctl), then every test of theirs, every label; not the chain tests.
 #  2. TSan (build-tsan/; CI's default too): the programs holding the concurrency tests, then those tests:
 #     the registry's writers and readers, the HTTP server (I/O threads, the validator pool, shutdown) and
 #     concurrent copies of one episode through the pipeline (idempotency).
