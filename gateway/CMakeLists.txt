@@ -18,9 +18,6 @@ target_link_libraries(han_gateway PUBLIC han::eip712 han::validator han::registr
 
 file(GLOB HAN_HANCTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hanctl/*.cpp)
 add_executable(hanctl ${HAN_HANCTL_SOURCES})
-# Unity builds (scripts/sanitize.sh): these two define file-local helpers (now_s, slurp_file, take) that
-# other hanctl files define too, so they compile on their own.
-set_source_files_properties(hanctl/cli_demo.cpp hanctl/cli_log.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(hanctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/hanctl)
 target_link_libraries(hanctl PRIVATE han::gateway han::eip712 han::validator han::validator_zoo han::validator_eval
                                      han::registry han::chain CLI11::CLI11
@@ -36,5 +33,6 @@ target_include_directories(han_gateway_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/http)
 target_link_libraries(han_gateway_http PUBLIC han::gateway han::registry han::validator nlohmann_json::nlohmann_json
                                        PRIVATE prometheus-cpp::core spdlog::spdlog Boost::headers Threads::Threads)
+han_compiles_asio(han_gateway_http)
 target_link_libraries(hanctl PRIVATE han::gateway_http)
 # --- end HTTP server ---

@@ -3,16 +3,19 @@
 # docs/hardening.md, "Sanitizers in CI"):
 #  1. ASan + UBSan + LeakSanitizer (build-asan/; CI's default): the test programs of eip712, registry and
 #     validator (the validator's gate, tracker, zoo and real-motion tests included), the gateway pipeline
-#     tests and seven fuzz-corpus replays, then every test of theirs, every label.
-#  2. TSan (build-tsan/; opt-in, SANITIZE_STAGES="asan tsan"): the programs holding the concurrency tests,
-#     then those tests: the registry's writers and readers, the HTTP server (I/O threads, the validator
-#     pool, shutdown) and concurrent copies of one episode (idempotency).
+#     tests (accept paths included), the nine fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo,
+#     hostile JSON, log/db on both backends, hash-motion, validate, eval), the HTTP server tests, and
+#     the node tests (they drive build-asan's hanctl), then every test of theirs, every label; not the chain tests.
+#  2. TSan (build-tsan/; CI's default too): the programs holding the concurrency tests, then those tests:
+#     the registry's writers and readers, the HTTP server (I/O threads, the validator pool, shutdown) and
+#     concurrent copies of one episode through the pipeline (idempotency).
+#     SANITIZE_STAGES picks the stages (default "asan tsan").
 # Both are unity builds at -O1 -g1: one compiler run per 8 sources (the heavy headers, Boost, nlohmann,
 # gtest, MuJoCo, are parsed once per batch; a third of the CPU time of one run per source) and line tables
 # only, which is what the reports need. A finding fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-stages=${SANITIZE_STAGES:-asan}
+stages=${SANITIZE_STAGES:-asan tsan}
 flags=(-DHAN_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -25,22 +28,24 @@ stage() {  # stage NAME COMMAND...: runs it and prints its wall time (CI logs sh
 }
 
 if [[ " $stages " == *" asan "* ]]; then
-  # Not yet here (never run to the end under ASan on the shared machine): hanctl and what drives it (the
-  # CLI, node and chain tests), the HTTP server tests, the http and episode corpus replays.
+  # Not yet here (not yet seen passing to the end under ASan on the shared machine): the chain tests (hardhat; contracts_abi_current runs no C++ at all).
   asan_targets="eip712_core_tests eip712_typed_data_tests registry_merkle_tests registry_store_tests
     registry_file_tests registry_crash_child registry_crash_tests registry_multi_writer_tests test_robot_profile
     test_robot_fidelity test_robot_stand validator_motion_io_tests validator_motion_resample_tests
     validator_nnls_tests validator_stage1_tests test_stage1_fit test_tracker test_gate test_determinism test_zoo
     test_zoo_confusion test_real_motion gateway_pipeline_tests fuzz_corpus_motion_csv fuzz_corpus_motion_json
-    fuzz_corpus_typed_data fuzz_corpus_keystore fuzz_corpus_abi fuzz_corpus_rlp fuzz_corpus_merkle_proof"
+    fuzz_corpus_typed_data fuzz_corpus_keystore fuzz_corpus_abi fuzz_corpus_rlp fuzz_corpus_merkle_proof
+    hanctl hanctl_crypto_tests hanctl_zoo_tests hanctl_hostile_json_tests registry_cli_tests
+    validator_motion_cli_tests test_gate_cli test_eval http_server_tests gateway_pipeline_accept_tests
+    fuzz_corpus_http fuzz_corpus_episode"
   BUILD_DIR=build-asan BUILD_TARGETS="$asan_targets" stage "ASan + UBSan build" \
     bash scripts/build.sh -DHAN_SANITIZE=ON "${flags[@]}"
   # CTest lists the cases of gtest programs not built here as <target>_NOT_BUILT; the other tests of
-  # programs not built here are named. Novelty.ApproximateIndexAgreesWithBruteForce is left out: ASan
+  # programs not built here are named (the node tests run build-asan's hanctl). Novelty.ApproximateIndexAgreesWithBruteForce is left out: ASan
   # reports a 4-byte read past a link list inside Debian's hnswlib 0.6.2 (hnswalg.h:214, the SSE prefetch
   # of the next neighbour after the last one; docs/hardening.md, "Findings"), not in our code.
   stage "ASan + UBSan tests" ctest --test-dir build-asan --output-on-failure -j2 \
-    -E '_NOT_BUILT$|^fuzz_corpus_(http|episode)$|^node_|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$'
+    -E '_NOT_BUILT$|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$'
 fi
 
 if [[ " $stages " == *" tsan "* ]]; then
