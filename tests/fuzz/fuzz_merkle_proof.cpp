@@ -13,8 +13,10 @@ namespace merkle = han::registry::merkle;
 
 namespace {
 
-// A 7-leaf tree of leaves H(i): small enough to recompute, odd-sized so that every proof shape occurs.
+// Trees of leaves H(i); consistency proofs against the 7-leaf one: small enough to recompute, odd-sized so that every proof shape occurs.
 constexpr std::uint64_t kSize = 7;
+// Inclusion proofs are checked against the recomputed tree of their claimed size, up to this many leaves.
+constexpr std::uint64_t kMaxCheckedSize = 64;
 
 han::Bytes32 leaf(std::uint64_t i) {
   const std::uint8_t b = static_cast<std::uint8_t>(i);
@@ -36,9 +38,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto doc = han::registry::parse_proof_document(text);
   if (!doc) return 0;
   if (const auto* p = std::get_if<han::registry::InclusionProofDocument>(&*doc)) {
-    static const han::Bytes32 root = root_of(kSize);
+    // A verifier takes the trusted root *for the claimed size* (`hanctl log verify` looks it up by
+    // tree_size): RFC 6962 binds (index, size) to a proof only through the path's shape, so a size-7 proof
+    // also verifies as a size-8 one against the size-7 root (finding_size_shares_the_path_shape). The
+    // soundness property: a proof that verifies against the real root of its claimed size names a leaf
+    // that tree really has.
+    if (p->tree_size == 0 || p->tree_size > kMaxCheckedSize) return 0;
+    const han::Bytes32 root = root_of(p->tree_size);
     const bool ok = merkle::verify_inclusion(p->leaf_index, p->tree_size, p->leaf_hash.view(), p->proof, root.view()).ok();
-    if (ok && (p->tree_size != kSize || p->leaf_index >= kSize || p->leaf_hash != leaf(p->leaf_index))) __builtin_trap();
+    if (ok && (p->leaf_index >= p->tree_size || p->leaf_hash != leaf(p->leaf_index))) __builtin_trap();
   } else {
     const auto& c = std::get<han::registry::ConsistencyProofDocument>(*doc);
     if (c.size1 == 0 || c.size1 > kSize) return 0;
