@@ -38,12 +38,10 @@ std::string random_hex(std::size_t bytes) {
 }
 
 han::gateway::GatewayHandle open(const ApiKeyOptions& o) {
-  auto config = han::gateway::load_gateway_config(o.config);
-  if (!config) throw ExitError{2, describe(config.error())};
-  auto gw = han::gateway::open_gateway(o.data_dir, *config, false, o.db);
-  if (!gw) throw ExitError{2, describe(gw.error())};
-  for (const auto& note : gw->notes) std::cerr << "apikey: " << note << "\n";
-  return std::move(*gw);
+  const auto config = take(han::gateway::load_gateway_config(o.config), 2);
+  auto gw = take(han::gateway::open_gateway(o.data_dir, config, false, o.db), 2);
+  for (const auto& note : gw.notes) std::cerr << "apikey: " << note << "\n";
+  return gw;
 }
 
 void create(const ApiKeyOptions& o) {
@@ -64,7 +62,7 @@ void create(const ApiKeyOptions& o) {
 
 void revoke(const ApiKeyOptions& o) {
   auto gw = open(o);
-  if (auto s = gw.registry->revoke_api_key(o.id); !s) throw ExitError{1, describe(s.error())};
+  take(gw.registry->revoke_api_key(o.id), 1);
   std::cerr << "apikey: revoked " << o.id << "\n";
 }
 

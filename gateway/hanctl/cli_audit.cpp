@@ -69,23 +69,18 @@ void run_audit(const AuditCli& o) {
   opts.last_verified = read_state(o.state);
   std::optional<han::chain::RpcClient> rpc;
   if (!o.rpc.empty()) {
-    auto client = han::chain::RpcClient::connect(o.rpc);
-    auto reg = han::Address::parse(o.registry);
-    if (!client) throw ExitError{2, describe(client.error())};
-    if (!reg) throw ExitError{2, "--registry: " + describe(reg.error())};
-    rpc.emplace(std::move(*client));
+    rpc.emplace(take(han::chain::RpcClient::connect(o.rpc), 2));
     opts.rpc = &*rpc;
-    opts.proof_registry = *reg;
+    opts.proof_registry = take(han::Address::parse(o.registry), 2, "--registry");
   }
   opts.progress = [](std::uint64_t done, std::uint64_t total) {
     if (done == total || done % 1000 == 0) std::cerr << "\raudit: entries " << done << "/" << total << std::flush;
     if (done == total) std::cerr << "\n";
   };
-  auto report = han::chain::audit(opts);
-  if (!report) throw ExitError{2, describe(report.error())};
-  print(*report, o.json_out);
-  if (!report->ok()) throw ExitError{1, "audit: the log does not reconcile"};
-  if (!o.state.empty() && report->newest_verified) write_state(o.state, *report->newest_verified);
+  const auto report = take(han::chain::audit(opts), 2);
+  print(report, o.json_out);
+  if (!report.ok()) throw ExitError{1, "audit: the log does not reconcile"};
+  if (!o.state.empty() && report.newest_verified) write_state(o.state, *report.newest_verified);
 }
 
 }  // namespace

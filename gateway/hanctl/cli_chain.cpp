@@ -76,7 +76,7 @@ void publish(const ChainOptions& o) {
   pc.confirmations = o.confirmations;
   pc.resend_after = std::chrono::seconds(o.resend_after_s);
   auto publisher = take(han::chain::Publisher::create(*reg, rpc, sender, pc), 1);
-  if (auto s = publisher.resume(unix_now_s()); !s) throw ExitError{1, describe(s.error())};  // after a crash
+  take(publisher.resume(unix_now_s()), 1);  // after a crash
 
   const auto checkpoint = checkpoint_to_publish(*reg, oracles);
   const std::uint64_t size = checkpoint.checkpoint.tree_size;

@@ -186,7 +186,7 @@ void add_verify(CLI::App& app) {
     if (signatures.empty()) throw ExitError{2, "verify needs --signature (or a file with signatures)"};
     if (!oracles->empty()) {
       const han::registry::OracleSet set{parse_address_list(*oracles, "--oracles"), *quorum};
-      if (auto s = han::registry::check_oracle_set(set); !s) throw ExitError{2, "--oracles/--quorum: " + describe(s.error())};
+      take(han::registry::check_oracle_set(set), 2, "--oracles/--quorum");
       const json v = verify_quorum(doc, signatures, set);
       std::cout << v.dump(2) << "\n";
       if (!v["valid"].get<bool>()) throw ExitError{1, ""};

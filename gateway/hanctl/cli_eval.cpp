@@ -59,9 +59,7 @@ hv::EvalLoadOptions load_options(const EvalOptions& o) {
   lo.max_windows = o.max_windows;
   lo.fakes = o.fakes;
   if (!o.labels.empty()) {
-    auto labels = hv::parse_eval_labels(read_input(o.labels));
-    if (!labels) throw ExitError{1, describe(labels.error())};
-    lo.labels = std::move(*labels);
+    lo.labels = take(hv::parse_eval_labels(read_input(o.labels)), 1);
   }
   return lo;
 }
@@ -87,23 +85,19 @@ void run_eval_command(const EvalOptions& o) {
   if (!(o.fps >= 10 && o.fps <= 240)) throw ExitError{2, "--fps must be in [10, 240]"};
   if (o.assist && !(*o.assist >= 0 && *o.assist <= 10)) throw ExitError{2, "--assist must be in [0, 10]"};
   if (!(o.window_s >= 0)) throw ExitError{2, "--window must be ≥ 0"};
-  auto robot = hv::load_robot(o.robots_dir, o.robot);
-  if (!robot) throw ExitError{2, "cannot load robot " + o.robot + ": " + describe(robot.error())};
-  auto config = hv::load_gate_config(o.config);
-  if (!config) throw ExitError{2, "bad gate config: " + describe(config.error())};
-  auto gate = hv::Gate::create(*robot, *config);
-  if (!gate) throw ExitError{2, describe(gate.error())};
-  auto cases = hv::load_eval_cases(o.dir, *robot, load_options(o));
-  if (!cases) throw ExitError{1, describe(cases.error())};
+  const auto robot = take(hv::load_robot(o.robots_dir, o.robot), 2, "cannot load robot " + o.robot);
+  const auto config = take(hv::load_gate_config(o.config), 2, "bad gate config");
+  const auto gate = take(hv::Gate::create(robot, config), 2);
+  const auto cases = take(hv::load_eval_cases(o.dir, robot, load_options(o)), 1);
 
-  if (o.stage1_only) return print_stage1_distributions(*gate, *cases, o.csv);
+  if (o.stage1_only) return print_stage1_distributions(gate, cases, o.csv);
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   hv::EvalRunOptions ro;
   ro.assist_budget = o.assist;
   ro.jobs = o.jobs;
   ro.progress = [&](std::size_t done, std::size_t total) { draw_progress(done, total, elapsed()); };
-  const auto rows = hv::run_eval(*gate, *cases, ro);
+  const auto rows = hv::run_eval(gate, cases, ro);
   const double wall = elapsed();
   const auto summary = hv::summarize_eval(rows);
   double sim_s = 0;
@@ -124,7 +118,7 @@ void run_eval_command(const EvalOptions& o) {
   }
   if (o.rows) std::cout << hv::format_eval_rows(rows) << "\n";
   std::cout << hv::format_eval_tables(summary);
-  if (o.distributions) std::cout << "\n" << hv::format_check_distributions(rows, gate->config().bands);
+  if (o.distributions) std::cout << "\n" << hv::format_check_distributions(rows, gate.config().bands);
 }
 
 }  // namespace

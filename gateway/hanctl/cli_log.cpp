@@ -95,7 +95,7 @@ TrustedRoots trusted_roots(const Options& o, std::uint64_t size_a, std::uint64_t
   }
   const han::registry::OracleSet set{parse_address_list(o.oracles, "--oracles"), o.quorum};
   if (!signer) {
-    if (auto s = han::registry::check_oracle_set(set); !s) throw ExitError{2, "--oracles/--quorum: " + describe(s.error())};
+    take(han::registry::check_oracle_set(set), 2, "--oracles/--quorum");
   }
   for (const auto& file : o.checkpoints) {
     const auto cp = take(signer ? han::registry::verify_checkpoint_document(read_input(file), *signer)

@@ -32,23 +32,20 @@ sigset_t block_stop_signals() {
 
 void serve(const ServeOptions& o) {
   const sigset_t stop = block_stop_signals();
-  auto config = gw::load_gateway_config(o.config);
-  if (!config) throw ExitError{2, describe(config.error())};
-  if (!o.listen.empty()) config->server.listen = o.listen;
+  auto config = take(gw::load_gateway_config(o.config), 2);
+  if (!o.listen.empty()) config.server.listen = o.listen;
   spdlog::set_pattern("%v");  // every line is one JSON object (http/json_log.h)
-  auto handle = gw::open_gateway(o.data_dir, *config, o.cosigner, o.db);
-  if (!handle) throw ExitError{2, describe(handle.error())};
-  for (const auto& note : handle->notes) std::cerr << "serve: " << note << "\n";
+  auto handle = take(gw::open_gateway(o.data_dir, config, o.cosigner, o.db), 2);
+  for (const auto& note : handle.notes) std::cerr << "serve: " << note << "\n";
 
-  auto server = gw::http::Server::start(gw::http::server_deps(config->server, *handle));
-  if (!server) throw ExitError{2, describe(server.error())};
-  std::cout << (o.cosigner ? "co-signer " : "") << "oracle " << handle->oracle_address << "\n"
-            << "listening on http://" << (*server)->host() << ":" << (*server)->port() << std::endl;
+  auto server = take(gw::http::Server::start(gw::http::server_deps(config.server, handle)), 2);
+  std::cout << (o.cosigner ? "co-signer " : "") << "oracle " << handle.oracle_address << "\n"
+            << "listening on http://" << server->host() << ":" << server->port() << std::endl;
 
   int sig = 0;
   sigwait(&stop, &sig);
   std::cerr << "serve: " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << ", draining\n";
-  (*server)->shutdown();
+  server->shutdown();
   std::cerr << "serve: stopped\n";
 }
 

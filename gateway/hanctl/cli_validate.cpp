@@ -53,20 +53,17 @@ void print_human(const hv::GateResult& r) {
 }
 
 void run_validate(const ValidateOptions& o) {
-  auto gate = hv::load_gate(o.robots_dir, o.robot, o.config);
-  if (!gate) throw ExitError{2, describe(gate.error())};
+  const auto gate = take(hv::load_gate(o.robots_dir, o.robot, o.config), 2);
   if (o.assist && !(*o.assist >= 0 && *o.assist <= 10)) throw ExitError{2, "--assist must be in [0, 10]"};
-  const hv::Robot* robot = &gate->robot();
+  const hv::Robot* robot = &gate.robot();
   const hv::Motion motion = read_input(o, *robot);
   hv::GateOptions go;
   go.assist_budget = o.assist;
   go.keep_series = !o.report.empty();
-  auto r = gate->run(motion, go);
+  auto r = gate.run(motion, go);
   if (!r) throw ExitError{1, "gate could not run: " + describe(r.error())};
   if (!o.report.empty()) {
-    if (auto s = hv::write_report(*r, robot->profile.joints, o.report); !s) {
-      throw ExitError{1, describe(s.error())};
-    }
+    take(hv::write_report(*r, robot->profile.joints, o.report), 1);
   }
   if (o.json) {
     std::cout << hv::to_json(*r).dump() << "\n";

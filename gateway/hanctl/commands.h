@@ -68,9 +68,7 @@ inline std::vector<han::Address> parse_address_list(const std::string& list, con
   std::vector<han::Address> out;
   std::stringstream in(list);
   for (std::string item; std::getline(in, item, ',');) {
-    auto a = han::Address::parse(item);
-    if (!a) throw ExitError{2, option + ": " + describe(a.error())};
-    out.push_back(*a);
+    out.push_back(take(han::Address::parse(item), 2, option));
   }
   return out;
 }
