@@ -12,5 +12,7 @@ endforeach()
 target_link_libraries(bench_gateway PRIVATE han::gateway han::gateway_http Boost::headers)
 target_include_directories(bench_gateway PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 
-# bench_validator runs the zoo's motions and `hanctl eval`'s runner.
+# bench_validator runs the zoo's motions and `hanctl eval`'s runner, and replays a gate run's MuJoCo inputs
+# through stage 2's internal record (validator/src/stage2_run.h).
 target_link_libraries(bench_validator PRIVATE han::validator_zoo han::validator_eval)
+target_include_directories(bench_validator PRIVATE ${CMAKE_SOURCE_DIR}/validator/src)

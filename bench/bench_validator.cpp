@@ -19,10 +19,13 @@
 #include <stdlib.h>  // getloadavg
 #include <time.h>    // clock_gettime
 
+#include <mujoco/mujoco.h>
+
 #include "han/validator/eval.h"
 #include "han/validator/gate.h"
 #include "han/validator/gate_setup.h"
 #include "han/validator/zoo.h"
+#include "stage2_run.h"  // validator/src: Stage2Inputs, replay_stage2_inputs
 
 namespace hv = han::validator;
 

@@ -31,7 +31,9 @@ han_add_gtest(test_zoo_confusion SOURCES test_zoo_confusion.cpp LIBS han::valida
 han_add_gtest(test_gate_cli SOURCES test_gate_cli.cpp LIBS han::validator_zoo LABELS fast)
 target_compile_definitions(test_gate_cli PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(test_gate_cli hanctl)
-han_add_gtest(test_eval SOURCES test_eval.cpp LIBS han::validator_eval LABELS fast)
+han_add_gtest(test_eval SOURCES test_eval.cpp test_public_headers.cpp LIBS han::validator_eval LABELS fast)
+# Its own translation unit: in a unity batch another source's MuJoCo include would hide a regression.
+set_source_files_properties(test_public_headers.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_compile_definitions(test_eval PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(test_eval hanctl)
 han_add_gtest(test_stage1_fit SOURCES test_stage1_fit.cpp LIBS han::validator LABELS fast)

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <mujoco/mujoco.h>
+
 #include "han/validator/bands.h"
 #include "han/validator/motion_io.h"
 #include "han/validator/report.h"

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <mujoco/mujoco.h>
+
 #include "han/validator/robot.h"
 
 namespace hv = han::validator;

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "han/eip712/result.h"
 #include "han/validator/robot.h"
 

@@ -18,6 +18,8 @@
 #include <span>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "han/eip712/result.h"
 #include "han/validator/motion.h"
 #include "han/validator/robot.h"

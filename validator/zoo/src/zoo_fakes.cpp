@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include <mujoco/mujoco.h>
+
 #include "han/validator/zoo.h"
 #include "zoo_smooth.h"
 

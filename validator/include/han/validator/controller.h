@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
+
+#include "han/validator/mujoco_types.h"
 
 namespace han::validator {
 

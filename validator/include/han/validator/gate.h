@@ -42,6 +42,8 @@ nlohmann::json to_json(const GateConfig& c);
 /// The default config file: HAN_CONFIG_DIR/gate.json.
 std::string default_gate_config_path();
 
+struct Stage2Inputs;  // validator/src/stage2_run.h: a benchmark's and a test's hook, not public API
+
 struct GateOptions {
   /// Overrides tracker.assist_budget (0 = pure physics); finite, 0 ≤ B ≤ 10, else `assist_budget_invalid`.
   std::optional<double> assist_budget;

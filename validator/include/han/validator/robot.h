@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include <mujoco/mujoco.h>
 
 #include "han/eip712/bytes.h"
 #include "han/eip712/result.h"
+#include "han/validator/mujoco_types.h"
 
 namespace han::validator {
 

@@ -1,6 +1,7 @@
 // Stage 2 of the gate (SPEC §5.1), its criterion and results: forward simulation of the robot tracking the
 // reference under a TrackingController, the fall criterion, and the execution metrics. The simulation
-// itself is internal (validator/src/stage2_run.h).
+// itself, and the record of what it applied to MuJoCo (bench_validator's baseline), are internal
+// (validator/src/stage2_run.h).
 #pragma once
 
 #include <array>
@@ -8,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
 #include "han/eip712/result.h"
@@ -57,24 +57,5 @@ struct Stage2Result {
   std::vector<Stage2Frame> frames;
   std::vector<std::vector<double>> frame_torques;  ///< per frame, per profile joint: received torque (N·m)
 };
-
-/// What a stage-2 run applied to MuJoCo, step by step (GateOptions::record_inputs): the commands, the
-/// dof_damping in force (the controller's implicit joint damping) and the root's xfrc_applied (the assist
-/// wrench), from the first state to the last stepped one. Replaying them with plain mj_step on a fresh
-/// mjData (replay_stage2_inputs) redoes exactly the run's physics: bench_validator's baseline.
-struct Stage2Inputs {
-  int nq = 0, nv = 0, nu = 0, root_body = 0;
-  std::vector<double> qpos0, qvel0;      ///< the first state
-  std::vector<double> ctrl;              ///< steps × nu
-  std::vector<double> dof_damping;       ///< steps × nv
-  std::vector<double> xfrc_root;         ///< steps × 6
-  std::vector<double> qpos_end, qvel_end;  ///< the state the last step left
-  long steps() const { return nu == 0 ? 0 : static_cast<long>(ctrl.size() / static_cast<std::size_t>(nu)); }
-};
-
-/// Plain mj_step over `in` on `d` (reset to in's first state here) and `m` (its dof_damping is overwritten
-/// each step: pass a copy of the gate's model). Fails with `replay_mismatch` when `m` or `d` do not have
-/// the recorded sizes; MuJoCo errors are not caught (a benchmark's loop, nothing in between).
-Status replay_stage2_inputs(mjModel* m, mjData* d, const Stage2Inputs& in);
 
 }  // namespace han::validator
