@@ -179,6 +179,10 @@ TEST(Gate, TakesAControllerFactoryAndHashesIt) {
   EXPECT_NE(id.id, default_gate().validator_id().id);
   EXPECT_EQ(nlohmann::json::parse(id.params_json).at("controller").at("name"), "limp");
   EXPECT_NE(id.id, Gate::create(g1(), default_config(), std::make_shared<LimpFactory>(2.0)).value().validator_id().id);
+  // What the gate builds the reference with is hashed whatever the controller (not only as its params).
+  GateConfig stride = default_config();
+  stride.tracker.reference_dynamics_stride = 1;
+  EXPECT_NE(id.id, Gate::create(g1(), stride, std::make_shared<LimpFactory>(1.0)).value().validator_id().id);
   auto r = limp->run(feasible("stand", 3.0));
   ASSERT_TRUE(r.ok());
   EXPECT_FALSE(r->survived);  // the gate ran the plugged controller, not the built-in tracker

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "han/validator/gate.h"
 #include "mujoco_env.h"
@@ -118,13 +120,67 @@ TEST(Stage2Inputs, ReplayWithMjStepReproducesTheRun) {
   EXPECT_EQ(replay_stage2_inputs(m, d.get(), wrong).error().code, "replay_mismatch");
 }
 
+// The reference's inverse dynamics at every 5th sample, the last and both sides of each contact change,
+// linear in between (TrackerConfig::reference_dynamics_stride): at those knots the strided reference is
+// the every-sample one bit for bit, between them on the line joining its knots.
+TEST(TrackingReference, SolvesTheDynamicsAtKnotsAndIsLinearBetween) {
+  const Motion walk = feasible("walk_0.5", 2.0);
+  const ModelPtr model = testing::default_gate().robot().model;
+  const Stage1Config s1c;
+  const Stage1Result s1 = run_stage1(g1(), walk, s1c).value();
+  const TrackingReference all = build_tracking_reference(g1(), model.get(), walk, s1, s1c, 0.1, 1).value();
+  const TrackingReference knot = build_tracking_reference(g1(), model.get(), walk, s1, s1c, 0.1, 5).value();
+  ASSERT_EQ(all.samples(), knot.samples());
+  EXPECT_EQ(all.qpos, knot.qpos);  // only the dynamics is strided
+  EXPECT_EQ(all.contacts, knot.contacts);
+  const int n = all.samples();
+  const auto row = [](const std::vector<double>& v, int cols, int k) {
+    return std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(k) * cols, v.begin() + static_cast<std::ptrdiff_t>(k + 1) * cols);
+  };
+  const std::vector<std::pair<const std::vector<double>*, const std::vector<double>*>> arrays = {
+      {&all.feedforward, &knot.feedforward}, {&all.residual, &knot.residual}, {&all.com, &knot.com},
+      {&all.com_vel, &knot.com_vel}, {&all.ang_vel, &knot.ang_vel}};
+  std::vector<int> knots;
+  int changes = 0;
+  for (int k = 0; k < n; ++k) {
+    const auto at = [&](int i) { return all.contacts[static_cast<std::size_t>(i)]; };
+    const bool change = (k > 0 && at(k - 1) != at(k)) || (k + 1 < n && at(k + 1) != at(k));
+    changes += change ? 1 : 0;
+    if (k % 5 == 0 || k == n - 1 || change) knots.push_back(k);
+  }
+  ASSERT_GT(changes, 0);  // the walk's steps change the contacts
+  int differ = 0;
+  for (const auto& [a, b] : arrays) {
+    const int cols = static_cast<int>(a->size()) / n;
+    for (int k : knots) EXPECT_EQ(row(*a, cols, k), row(*b, cols, k)) << k;
+    for (std::size_t i = 1; i < knots.size(); ++i) {
+      const int lo = knots[i - 1], hi = knots[i];
+      for (int k = lo + 1; k < hi; ++k) {
+        const double w = static_cast<double>(k - lo) / (hi - lo);
+        for (int c = 0; c < cols; ++c) {
+          const auto at = [&](int r) { return (*b)[static_cast<std::size_t>(r * cols + c)]; };
+          EXPECT_NEAR(at(k), (1 - w) * at(lo) + w * at(hi), 1e-9 * (1 + std::abs(at(k))));
+          differ += (*a)[static_cast<std::size_t>(k * cols + c)] != at(k) ? 1 : 0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(differ, 0);  // the samples between knots were not solved
+}
+
 TEST(TrackerConfig, RoundTripsThroughJson) {
   TrackerConfig c;
   c.kp_per_limit = 3.5;
   c.assist_budget = 0.25;
+  c.reference_dynamics_stride = 3;
   auto back = tracker_config_from_json(to_json(c));
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(to_json(*back), to_json(c));
+  for (double stride : {0.0, 2.5, 101.0}) {
+    auto bad = tracker_config_from_json(nlohmann::json{{"reference_dynamics_stride", stride}});
+    ASSERT_FALSE(bad.ok()) << stride;
+    EXPECT_EQ(bad.error().field, "tracker.reference_dynamics_stride");
+  }
   auto ctl = make_residual_force_tracker(g1(), c);
   EXPECT_EQ(ctl->name(), "residual_force_tracker");
   EXPECT_EQ(ctl->params(), to_json(c));

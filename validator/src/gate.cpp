@@ -117,6 +117,7 @@ ValidatorIdParts Gate::compute_validator_id(double assist_budget) const {
       {"assist_budget", assist_budget},
       {"timestep_s", robot_.model->opt.timestep},
       {"reference_smoothing_s", config_.tracker.reference_smoothing_s},
+      {"reference_dynamics_stride", config_.tracker.reference_dynamics_stride},
       {"fall", to_json(config_.fall)},
       {"bands", to_json(config_.bands)},
       {"stage1", to_json(config_.stage1)}};
@@ -143,7 +144,8 @@ Result<GateResult> Gate::run_unguarded(const Motion& motion, const GateOptions& 
   const mjModel* m = robot_.model.get();
   auto s1 = run_stage1(robot_, motion, config_.stage1);
   if (!s1) return s1.error();
-  auto ref = build_tracking_reference(robot_, m, motion, *s1, config_.stage1, config_.tracker.reference_smoothing_s);
+  auto ref = build_tracking_reference(robot_, m, motion, *s1, config_.stage1, config_.tracker.reference_smoothing_s,
+                                      config_.tracker.reference_dynamics_stride);
   if (!ref) return ref.error();
   const double budget = options.assist_budget.value_or(config_.tracker.assist_budget);
   auto controller = controller_->make(robot_, budget);

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <vector>
 
 #include "contact_dynamics.h"
 #include "resample.h"
@@ -23,6 +25,26 @@ std::array<std::uint8_t, 4> contacts_at(const Stage1Series& s, double t) {
   const double step = s.time_s.size() > 1 ? s.time_s[1] - s.time_s[0] : 1.0;
   const long i = std::lround(t / step);
   return s.contacts[static_cast<std::size_t>(std::clamp<long>(i, 0, static_cast<long>(s.contacts.size()) - 1))];
+}
+
+// The rows strictly between consecutive knots of each samples × cols[i] array, linear between the knots'
+// rows (w = (k − a)/(b − a), the same arithmetic whoever calls it).
+void interpolate_between(const std::vector<int>& knots, std::initializer_list<std::vector<double>*> arrays,
+                         std::initializer_list<int> cols) {
+  for (std::size_t i = 1; i < knots.size(); ++i) {
+    const int a = knots[i - 1], b = knots[i];
+    for (int k = a + 1; k < b; ++k) {
+      const double w = static_cast<double>(k - a) / (b - a);
+      auto c = cols.begin();
+      for (std::vector<double>* rows : arrays) {
+        const auto n = static_cast<std::size_t>(*c++);
+        double* out = rows->data() + static_cast<std::size_t>(k) * n;
+        const double* lo = rows->data() + static_cast<std::size_t>(a) * n;
+        const double* hi = rows->data() + static_cast<std::size_t>(b) * n;
+        for (std::size_t j = 0; j < n; ++j) out[j] = (1 - w) * lo[j] + w * hi[j];
+      }
+    }
+  }
 }
 
 // Real references hover 5–20 mm above the floor or dip into it while a foot is planted. Tracking that
@@ -52,16 +74,9 @@ void ground_reference(const mjModel* m, const ContactLayout& cl, int root_z_adr,
     }
   }
   if (known.empty()) return;
-  for (int k = 0; k < n; ++k) {
-    auto hi = std::lower_bound(known.begin(), known.end(), k);
-    if (hi != known.end() && *hi == k) continue;
-    if (hi == known.begin()) { shift[static_cast<std::size_t>(k)] = shift[static_cast<std::size_t>(*hi)]; continue; }
-    const int a = *(hi - 1);
-    if (hi == known.end()) { shift[static_cast<std::size_t>(k)] = shift[static_cast<std::size_t>(a)]; continue; }
-    const int b = *hi;
-    const double w = static_cast<double>(k - a) / (b - a);
-    shift[static_cast<std::size_t>(k)] = (1 - w) * shift[static_cast<std::size_t>(a)] + w * shift[static_cast<std::size_t>(b)];
-  }
+  for (int k = 0; k < known.front(); ++k) shift[static_cast<std::size_t>(k)] = shift[static_cast<std::size_t>(known.front())];
+  for (int k = known.back() + 1; k < n; ++k) shift[static_cast<std::size_t>(k)] = shift[static_cast<std::size_t>(known.back())];
+  interpolate_between(known, {&shift}, {1});
   moving_average_rows(shift, 1, window);
   for (int k = 0; k < n; ++k) ref.qpos[static_cast<std::size_t>(k) * m->nq + root_z_adr] += shift[static_cast<std::size_t>(k)];
 }
@@ -87,19 +102,37 @@ void store_centroidal(const mjModel* m, const mjData* d, int k, TrackingReferenc
   mju_copy3(ref.ang_vel.data() + 3 * k, c.ang_vel.data());
 }
 
-// Per sample: feedforward torques and the residual wrench from the contact-consistent inverse dynamics,
+// The samples where the inverse dynamics is solved: every `stride`-th, the last, and both sides of every
+// change of the reference contacts (the contact forces, hence the feedforward and the residual, jump
+// there: a line across a change would blend two contact states). Ascending; all samples when stride is 1.
+std::vector<int> dynamics_knots(const TrackingReference& ref, int stride) {
+  const int n = ref.samples();
+  std::vector<int> knots;
+  for (int k = 0; k < n; ++k) {
+    const auto& c = ref.contacts[static_cast<std::size_t>(k)];
+    const bool changes = (k > 0 && ref.contacts[static_cast<std::size_t>(k - 1)] != c) ||
+                         (k + 1 < n && ref.contacts[static_cast<std::size_t>(k + 1)] != c);
+    if (k % stride == 0 || k == n - 1 || changes) knots.push_back(k);
+  }
+  return knots;
+}
+
+// At each knot: feedforward torques and the residual wrench from the contact-consistent inverse dynamics,
 // and the centroidal state, read from the kinematics the solve leaves in `d` (mj_kinematics, mj_comPos and
-// mj_comVel of the same qpos and qvel: one pass of them per sample instead of two).
+// mj_comVel of the same qpos and qvel: one pass of them per knot instead of two). Between knots, linear:
+// the accelerations the solve reads are averaged over ±reference_smoothing_s, so they change little over
+// a stride, and the solve is most of the gate's cost outside mj_step (docs/validator.md, Speed).
 void fill_dynamics(const Robot& robot, const mjModel* m, const QposLayout& layout, const ContactLayout& cl,
-                   const Stage1Config& s1, TrackingReference& ref, mjData* d) {
+                   const Stage1Config& s1, int stride, TrackingReference& ref, mjData* d) {
   ContactDynamics dyn(m, layout, s1.dynamics);
   ref.feedforward.assign(static_cast<std::size_t>(ref.samples()) * m->nu, 0.0);
   ref.residual.assign(static_cast<std::size_t>(ref.samples()) * 6, 0.0);
   ref.com.resize(static_cast<std::size_t>(ref.samples()) * 3);
   ref.com_vel.resize(ref.com.size());
   ref.ang_vel.resize(ref.com.size());
+  const std::vector<int> knots = dynamics_knots(ref, stride);
   std::vector<ContactPoint> active;
-  for (int k = 0; k < ref.samples(); ++k) {
+  for (int k : knots) {
     active.clear();
     const auto& flags = ref.contacts[static_cast<std::size_t>(k)];
     for (int g = 0; g < kContactGroups; ++g) {
@@ -112,13 +145,15 @@ void fill_dynamics(const Robot& robot, const mjModel* m, const QposLayout& layou
     residual_at_com(d, robot.root_body_id, r.residual, ref.residual.data() + static_cast<std::size_t>(k) * 6);
     store_centroidal(m, d, k, ref);
   }
+  interpolate_between(knots, {&ref.feedforward, &ref.residual, &ref.com, &ref.com_vel, &ref.ang_vel},
+                      {m->nu, 6, 3, 3, 3});
 }
 
 }  // namespace
 
 Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjModel* m, const Motion& motion,
                                                    const Stage1Result& stage1, const Stage1Config& s1config,
-                                                   double accel_smoothing_s) {
+                                                   double accel_smoothing_s, int dynamics_stride) {
   auto layout = qpos_layout(robot);
   if (!layout) return layout.error();
   auto traj = resample(motion, *layout, m, 1.0 / m->opt.timestep);
@@ -138,7 +173,7 @@ Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjM
   ground_reference(m, *cl, layout->root_qpos_adr + 2, kMaxGroundShiftM, static_cast<int>(std::lround(0.05 / ref.dt)), ref,
                    d.get());
   moving_average_rows(ref.qacc, ref.nv, static_cast<int>(std::lround(accel_smoothing_s / ref.dt)));
-  fill_dynamics(robot, m, *layout, *cl, s1config, ref, d.get());
+  fill_dynamics(robot, m, *layout, *cl, s1config, std::max(1, dynamics_stride), ref, d.get());
   return ref;
 }
 

@@ -142,6 +142,7 @@ Result<TrackerConfig> tracker_config_from_json(const nlohmann::json& j, const st
   f.number("residual_feedforward_gain", c.residual_feedforward_gain, 0, 10);
   f.number("balance_gain", c.balance_gain, 0, 10);
   f.number("reference_smoothing_s", c.reference_smoothing_s, 0, 1);
+  f.integer("reference_dynamics_stride", c.reference_dynamics_stride, 1, 100);
   f.number("assist_deadband_m", c.assist_deadband_m, 0, 1);
   f.number("assist_deadband_rad", c.assist_deadband_rad, 0, 1);
   if (auto e = f.finish()) return *e;
@@ -156,6 +157,7 @@ nlohmann::json to_json(const TrackerConfig& c) {
           {"com_kd", c.com_kd},               {"rot_kp", c.rot_kp},
           {"rot_kd", c.rot_kd},               {"residual_feedforward_gain", c.residual_feedforward_gain},
           {"balance_gain", c.balance_gain},   {"reference_smoothing_s", c.reference_smoothing_s},
+          {"reference_dynamics_stride", c.reference_dynamics_stride},
           {"assist_deadband_m", c.assist_deadband_m},
           {"assist_deadband_rad", c.assist_deadband_rad}};
 }

@@ -13,9 +13,11 @@ namespace han::validator {
 /// `m` is the gate's model (its timestep is the control period). `stage1` supplies the contacts. The
 /// accelerations the inverse dynamics uses are averaged over ±`accel_smoothing_s` (0 = none): the
 /// single-frame jitter of real captures would otherwise show up as feedforward torque and residual
-/// wrench spikes that no motion needs.
+/// wrench spikes that no motion needs. The inverse dynamics (feedforward, residual wrench, CoM, its
+/// velocity, ω̄) is solved at every `dynamics_stride`-th sample, the last and both sides of every contact
+/// change, and linear in between (TrackerConfig::reference_dynamics_stride; 1 = every sample).
 Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjModel* m, const Motion& motion,
                                                    const Stage1Result& stage1, const Stage1Config& s1config,
-                                                   double accel_smoothing_s = 0);
+                                                   double accel_smoothing_s = 0, int dynamics_stride = 1);
 
 }  // namespace han::validator

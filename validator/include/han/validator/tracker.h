@@ -38,6 +38,12 @@ struct TrackerConfig {
   /// many seconds: single-frame capture jitter in them would otherwise drive the assist. 0 = none.
   /// 0.1 s with the 1-cm dead band: docs/validator.md (G1 Moves assist).
   double reference_smoothing_s = 0.1;
+  /// The reference's contact-consistent inverse dynamics (its feedforward torques, residual wrench and
+  /// centroidal targets) is solved at every this-many control samples, the last one and both sides of
+  /// every reference contact change, and linear in between; 1 = every sample. 5 (10 ms at 500 Hz): the
+  /// solve was the gate's main cost outside mj_step, and the accelerations it reads are averaged over
+  /// ±reference_smoothing_s anyway (docs/validator.md, Speed). Part of the validatorId.
+  int reference_dynamics_stride = 5;
   /// No PD assist while the CoM is within this distance of the reference's (and the root within
   /// assist_deadband_rad of its orientation); beyond, the error minus the band drives the PD. 0 = none.
   double assist_deadband_m = 0.01;  ///< 1 cm: CoM errors at the capture's noise level get no PD force
