@@ -37,10 +37,10 @@ struct Stage1Config {
                                              ///< (180: off; a real roll holds 171°, docs/validator.md)
   // The implied joint torques (SPEC §5.1): per joint, |τ| / torque limit of the inverse dynamics below,
   // averaged over torque_window_s; above max_window_torque_ratio it is a violation (a motor exceeds its
-  // rated peak for a moment, not several times over for a quarter second; real captures reach 2.4×,
-  // docs/validator.md).
+  // rated peak for a moment, not several times over for a quarter second; on every 10-s window of the
+  // real dev sets real captures reach 3.42×, at capture glitches: 4.0 clears them, docs/validator.md).
   double torque_window_s = 0.25;
-  double max_window_torque_ratio = 3.0;
+  double max_window_torque_ratio = 4.0;
   // Contacts inferred when the motion has no flags: a group (heel/toe of a foot) is in contact when its
   // lowest sole is below contact_height_on_m and its horizontal speed below contact_speed_on_m_s; it
   // leaves contact above contact_height_off_m or contact_speed_off_m_s (hysteresis).
