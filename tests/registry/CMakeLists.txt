@@ -19,11 +19,19 @@ function(han_add_both_backends target)
   if(NOT B_LABELS)
     set(B_LABELS fast)
   endif()
-  # gtest_discover_tests splits list-valued properties: one label, one variable (selecting the backend).
   # Each test's registry is its own schema with its own advisory writer lock: they run in parallel.
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX pg. TEST_LIST ${target}_pg_cases
-                       PROPERTIES LABELS ${B_LABELS} TIMEOUT ${B_TIMEOUT} FIXTURES_REQUIRED registry_pg
+                       PROPERTIES TIMEOUT ${B_TIMEOUT} FIXTURES_REQUIRED registry_pg
                                   ENVIRONMENT "HAN_PG_STATE_DIR=${HAN_PG_STATE_DIR}")
+  # gtest_discover_tests writes each element of a list-valued property as its own argument, so "fast;postgres"
+  # there would be read as the label fast and a property named postgres. The labels are set instead by a
+  # CTest script run after the discovered cases are loaded, on the names it lists in ${target}_pg_cases, so
+  # that `ctest -L postgres` selects every case that needs the server.
+  set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/${target}_pg_labels.cmake)
+  file(WRITE ${labels_script} "if(${target}_pg_cases)\n"
+             "  set_tests_properties(\${${target}_pg_cases} PROPERTIES LABELS \"${B_LABELS};postgres\")\n"
+             "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
 endfunction()
 
 han_add_gtest(registry_store_tests SOURCES test_registry_log.cpp test_vehan.cpp test_credits.cpp
