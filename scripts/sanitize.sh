@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # The sanitizer stage of scripts/test.sh (issue 9; what runs where, why, and its measured cost:
 # docs/hardening.md, "Sanitizers in CI"):
-#  1. ASan + UBSan + LeakSanitizer (build-asan/; CI's default): the test programs of eip712, registry and
-#     validator (the validator's gate, tracker, zoo and real-motion tests included), the gateway pipeline
-#     tests (accept paths included), the nine fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo,
-#     hostile JSON, log/db on both backends, hash-motion, validate, eval), the HTTP server tests, and
-#     the node tests (they drive build-asan's hanctl), then every test of theirs, every label; not the chain tests.
-#  2. TSan (build-tsan/; CI's default too): the programs holding the concurrency tests, then those tests:
-#     the registry's writers and readers, the HTTP server (I/O threads, the validator pool, shutdown) and
-#     concurrent copies of one episode through the pipeline (idempotency).
+#  1. ASan + UBSan + LeakSanitizer (build-asan/, clang-14 with libFuzzer's coverage instrumentation,
+#     -DHAN_FUZZ=ON; CI's default): the test programs of eip712, registry and validator (the validator's gate,
+#     tracker, zoo and real-motion tests included), the gateway pipeline tests (accept paths included), the
+#     nine fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo, hostile JSON, log/db on both backends,
+#     hash-motion, validate, eval), the HTTP server tests, and the node tests (they drive build-asan's
+#     hanctl), then every test of theirs, every label; not the chain tests. The same build gives the nine
+#     libFuzzer binaries, and each then fuzzes for FUZZ_SECONDS (default 10) from its kept corpus, two at a
+#     time (so a fuzz target that stops building, or a finding within seconds, fails CI).
+#  2. TSan (build-tsan/, gcc; CI's default too): the programs holding the concurrency tests, then those
+#     tests: the registry's writers and readers, the HTTP server (I/O threads, the validator pool, shutdown)
+#     and concurrent copies of one episode through the pipeline (idempotency).
 #     SANITIZE_STAGES picks the stages (default "asan tsan").
 # Both are unity builds at -O1 -g1: one compiler run per 8 sources (the heavy headers, Boost, nlohmann,
 # gtest, MuJoCo, are parsed once per batch; a third of the CPU time of one run per source) and line tables
@@ -38,14 +41,35 @@ if [[ " $stages " == *" asan "* ]]; then
     hanctl hanctl_crypto_tests hanctl_zoo_tests hanctl_hostile_json_tests registry_cli_tests
     validator_motion_cli_tests test_gate_cli test_eval http_server_tests gateway_pipeline_accept_tests
     fuzz_corpus_http fuzz_corpus_episode"
-  BUILD_DIR=build-asan BUILD_TARGETS="$asan_targets" stage "ASan + UBSan build" \
-    bash scripts/build.sh -DHAN_SANITIZE=ON "${flags[@]}"
+  fuzz_targets=$(cd tests/fuzz/corpus && echo */ | tr -d /)
+  fuzz_binaries=$(for t in $fuzz_targets; do echo "fuzz_$t"; done)
+  # HAN_FUZZ=ON: ASan + UBSan and -fsanitize=fuzzer-no-link everywhere (clang); the test programs run with
+  # the sanitizer runtime's no-op coverage callbacks. Not -Werror: clang's warnings are not gcc's, and the
+  # normal build (gcc, -Werror) is the one whose warnings gate a change.
+  BUILD_DIR=build-asan BUILD_TARGETS="$asan_targets $fuzz_binaries" stage "ASan + UBSan build (clang)" \
+    bash scripts/build.sh -DHAN_WERROR=OFF -DCMAKE_CXX_COMPILER="${CLANGXX:-clang++-14}" -DHAN_FUZZ=ON "${flags[@]}"
   # CTest lists the cases of gtest programs not built here as <target>_NOT_BUILT; the other tests of
   # programs not built here are named (the node tests run build-asan's hanctl). Novelty.ApproximateIndexAgreesWithBruteForce is left out: ASan
   # reports a 4-byte read past a link list inside Debian's hnswlib 0.6.2 (hnswalg.h:214, the SSE prefetch
   # of the next neighbour after the last one; docs/hardening.md, "Findings"), not in our code.
   stage "ASan + UBSan tests" ctest --test-dir build-asan --output-on-failure -j2 \
     -E '_NOT_BUILT$|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$'
+  # New inputs go to build-asan/corpus/T/ (libFuzzer writes into its first corpus folder), never into the
+  # kept corpus; a fixed seed, so that a finding shows again when the stage is rerun on the same machine.
+  export FUZZ_SECONDS=${FUZZ_SECONDS:-10}
+  fuzz_one() {  # fuzz_one TARGET: its summary line, or its log's end and a failure on any finding
+    local log="build-asan/fuzz_$1.log"
+    if BUILD_DIR=build-asan FUZZ_NO_BUILD=1 bash scripts/fuzz.sh "$1" "$FUZZ_SECONDS" -seed=1 >"$log" 2>&1; then
+      echo "fuzz_$1: $(grep -m1 -o 'DONE.*' "$log") $(grep -o 'number_of_executed_units: [0-9]*' "$log")"
+    else
+      tail -n 60 "$log"
+      echo "fuzz_$1: FAILED (log: $log, input: build-asan/findings/$1/)"
+      return 1
+    fi
+  }
+  export -f fuzz_one
+  stage "libFuzzer, ${FUZZ_SECONDS} s per target" \
+    xargs -P2 -n1 bash -c 'fuzz_one "$1"' _ <<<"$fuzz_targets"
 fi
 
 if [[ " $stages " == *" tsan "* ]]; then

@@ -8,6 +8,7 @@ PACKAGES=(cmake g++ make pkg-config libsecp256k1-dev libssl-dev libboost-dev nlo
           libbenchmark-dev libtomlplusplus-dev libhnswlib-dev)
 PACKAGES+=(prometheus-cpp-dev)  # the HTTP server's /metrics (Boost.Beast itself is in libboost-dev)
 PACKAGES+=(libpqxx-dev postgresql)  # the registry's PostgreSQL backend and the server its tests start
+PACKAGES+=(clang-14 libclang-rt-14-dev)  # the ASan stage and libFuzzer (scripts/sanitize.sh, scripts/fuzz.sh)
 missing=()
 for p in "${PACKAGES[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then missing+=(nodejs npm); fi
