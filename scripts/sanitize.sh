@@ -6,9 +6,10 @@
 #     tracker, zoo and real-motion tests included), the gateway pipeline tests (accept paths included), the
 #     nine fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo, hostile JSON, log/db on both backends,
 #     hash-motion, validate, eval), the HTTP server tests, and the node tests (they drive build-asan's
-#     hanctl), then every test of theirs, every label; not the chain tests. The same build gives the nine
-#     libFuzzer binaries, and each then fuzzes for FUZZ_SECONDS (default 10) from its kept corpus, two at a
-#     time (so a fuzz target that stops building, or a finding within seconds, fails CI).
+#     hanctl), then every test of theirs, every label; not the chain tests, nor node_multi_instance_pg_e2e.
+#     The same build gives the nine libFuzzer binaries, and each then fuzzes for FUZZ_SECONDS (default 10)
+#     from its kept corpus, two at a time (so a fuzz target that stops building, or a finding within seconds,
+#     fails CI).
 #  2. TSan (build-tsan/, gcc; CI's default too): the programs holding the concurrency tests, then those
 #     tests: the registry's writers and readers, the HTTP server (I/O threads, the validator pool, shutdown)
 #     and concurrent copies of one episode through the pipeline (idempotency).
@@ -52,8 +53,12 @@ if [[ " $stages " == *" asan "* ]]; then
   # programs not built here are named (the node tests run build-asan's hanctl). Novelty.ApproximateIndexAgreesWithBruteForce is left out: ASan
   # reports a 4-byte read past a link list inside Debian's hnswlib 0.6.2 (hnswalg.h:214, the SSE prefetch
   # of the next neighbour after the last one; docs/hardening.md, "Findings"), not in our code.
+  # node_multi_instance_pg_e2e runs in the normal stage only: 600 gate runs in three ASan servers (170 s of
+  # the gcc stage's 288 s on a fresh clone); the code it drives, hanctl serve and the PostgreSQL store with
+  # writers that conflict, runs under ASan in node_http_e2e and the pg.* suites (pg.MultiWriter, pg.Crash,
+  # pg.CliTest). What it adds is the multi-instance protocol, which the normal stage checks.
   stage "ASan + UBSan tests" ctest --test-dir build-asan --output-on-failure -j2 \
-    -E '_NOT_BUILT$|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$'
+    -E '_NOT_BUILT$|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$|^node_multi_instance_pg_e2e$'
   # New inputs go to build-asan/corpus/T/ (libFuzzer writes into its first corpus folder), never into the
   # kept corpus; a fixed seed, so that a finding shows again when the stage is rerun on the same machine.
   export FUZZ_SECONDS=${FUZZ_SECONDS:-10}
