@@ -53,8 +53,8 @@ if [[ " $stages " == *" asan "* ]]; then
   # programs not built here are named (the node tests run build-asan's hanctl). Novelty.ApproximateIndexAgreesWithBruteForce is left out: ASan
   # reports a 4-byte read past a link list inside Debian's hnswlib 0.6.2 (hnswalg.h:214, the SSE prefetch
   # of the next neighbour after the last one; docs/hardening.md, "Findings"), not in our code.
-  # node_multi_instance_pg_e2e runs in the normal stage only: 600 gate runs in three ASan servers (170 s of
-  # the gcc stage's 288 s on a fresh clone); the code it drives, hanctl serve and the PostgreSQL store with
+  # node_multi_instance_pg_e2e runs in the normal stage only: 600 gate runs in three ASan servers (405 CPU-s,
+  # as much as the other 375 tests together; 170 s of the gcc stage's 288 s on a fresh clone); the code it drives, hanctl serve and the PostgreSQL store with
   # writers that conflict, runs under ASan in node_http_e2e and the pg.* suites (pg.MultiWriter, pg.Crash,
   # pg.CliTest). What it adds is the multi-instance protocol, which the normal stage checks.
   stage "ASan + UBSan tests" ctest --test-dir build-asan --output-on-failure -j2 \
