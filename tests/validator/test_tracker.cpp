@@ -150,7 +150,10 @@ TEST(TrackingReference, SolvesTheDynamicsAtKnotsAndIsLinearBetween) {
   }
   ASSERT_GT(changes, 0);  // the walk's steps change the contacts
   int differ = 0;
-  for (const auto& [a, b] : arrays) {
+  for (const auto& solved_and_strided : arrays) {
+    // Not a structured binding: clang 14 (the ASan stage) cannot capture one in the lambda below.
+    const std::vector<double>* a = solved_and_strided.first;
+    const std::vector<double>* b = solved_and_strided.second;
     const int cols = static_cast<int>(a->size()) / n;
     for (int k : knots) EXPECT_EQ(row(*a, cols, k), row(*b, cols, k)) << k;
     for (std::size_t i = 1; i < knots.size(); ++i) {
