@@ -6,7 +6,8 @@
 #     tracker, zoo and real-motion tests included), the gateway pipeline tests (accept paths included), the
 #     nine fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo, hostile JSON, log/db on both backends,
 #     hash-motion, validate, eval), the HTTP server tests, and the node tests (they drive build-asan's
-#     hanctl), then every test of theirs, every label; not the chain tests, nor node_multi_instance_pg_e2e.
+#     hanctl), the chain and quorum tests (a real local EVM node), then every test of theirs, every label;
+#     not node_multi_instance_pg_e2e (below).
 #     The same build gives the nine libFuzzer binaries, and each then fuzzes for FUZZ_SECONDS (default 10)
 #     from its kept corpus, two at a time (so a fuzz target that stops building, or a finding within seconds,
 #     fails CI).
@@ -32,7 +33,7 @@ stage() {  # stage NAME COMMAND...: runs it and prints its wall time (CI logs sh
 }
 
 if [[ " $stages " == *" asan "* ]]; then
-  # Not yet here (not yet seen passing to the end under ASan on the shared machine): the chain tests (hardhat; contracts_abi_current runs no C++ at all).
+  # contracts_abi_current is left out: it runs no C++ at all.
   asan_targets="eip712_core_tests eip712_typed_data_tests registry_merkle_tests registry_store_tests
     registry_file_tests registry_crash_child registry_crash_tests registry_multi_writer_tests test_robot_profile
     test_robot_fidelity test_robot_stand validator_motion_io_tests validator_motion_resample_tests
@@ -41,7 +42,7 @@ if [[ " $stages " == *" asan "* ]]; then
     fuzz_corpus_typed_data fuzz_corpus_keystore fuzz_corpus_abi fuzz_corpus_rlp fuzz_corpus_merkle_proof
     hanctl hanctl_crypto_tests hanctl_zoo_tests hanctl_hostile_json_tests registry_cli_tests
     validator_motion_cli_tests test_gate_cli test_eval http_server_tests gateway_pipeline_accept_tests
-    fuzz_corpus_http fuzz_corpus_episode"
+    fuzz_corpus_http fuzz_corpus_episode chain_e2e_tests quorum_e2e_tests quorum_unit_tests"
   fuzz_targets=$(cd tests/fuzz/corpus && echo */ | tr -d /)
   fuzz_binaries=$(for t in $fuzz_targets; do echo "fuzz_$t"; done)
   # HAN_FUZZ=ON: ASan + UBSan and -fsanitize=fuzzer-no-link everywhere (clang); the test programs run with
@@ -58,7 +59,7 @@ if [[ " $stages " == *" asan "* ]]; then
   # writers that conflict, runs under ASan in node_http_e2e and the pg.* suites (pg.MultiWriter, pg.Crash,
   # pg.CliTest). What it adds is the multi-instance protocol, which the normal stage checks.
   stage "ASan + UBSan tests" ctest --test-dir build-asan --output-on-failure -j2 \
-    -E '_NOT_BUILT$|^contracts_abi|^chain_e2e|^quorum_|^Novelty\.ApproximateIndexAgreesWithBruteForce$|^node_multi_instance_pg_e2e$'
+    -E '_NOT_BUILT$|^contracts_abi|^Novelty\.ApproximateIndexAgreesWithBruteForce$|^node_multi_instance_pg_e2e$'
   # New inputs go to build-asan/corpus/T/ (libFuzzer writes into its first corpus folder), never into the
   # kept corpus; a fixed seed, so that a finding shows again when the stage is rerun on the same machine.
   export FUZZ_SECONDS=${FUZZ_SECONDS:-10}

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's test command (and CI's, .ci/run): set up, build, run every CTest test, then the sanitizer
-# stage (scripts/sanitize.sh: the suite but the chain tests once more under ASan + UBSan in build-asan/, clang,
+# stage (scripts/sanitize.sh: the suite once more under ASan + UBSan in build-asan/, clang,
 # each libFuzzer target for 10 s, the concurrency tests under TSan; what runs and its cost:
 # docs/hardening.md). Pass `-L fast` etc. to select by label (the
 # sanitizer stage always runs its own selection).
