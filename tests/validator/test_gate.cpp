@@ -155,7 +155,7 @@ class LimpFactory final : public ControllerFactory {
     class Limp final : public TrackingController {
      public:
       explicit Limp(double tag) : tag_(tag) {}
-      void reset(const mjModel* /*m*/, const TrackingReference& /*ref*/) override {}
+      void reset(const mjModel* /*m*/, const TrackingReference& /*ref*/, mjData* /*scratch*/) override {}
       void compute(const mjModel* m, const mjData* /*d*/, int /*step*/, ControlOutput& out) override {
         out.torque.assign(static_cast<std::size_t>(m->nu), 0.0);
       }

@@ -21,7 +21,7 @@ using testing::g1;
 // A stand-in controller: no torques at all (a limp robot must fall).
 class LimpController final : public TrackingController {
  public:
-  void reset(const mjModel* /*m*/, const TrackingReference& /*ref*/) override {}
+  void reset(const mjModel* /*m*/, const TrackingReference& /*ref*/, mjData* /*scratch*/) override {}
   void compute(const mjModel* m, const mjData* /*d*/, int /*step*/, ControlOutput& out) override {
     out.torque.assign(static_cast<std::size_t>(m->nu), 0.0);
   }
@@ -120,20 +120,31 @@ TEST(Stage2Inputs, ReplayWithMjStepReproducesTheRun) {
   EXPECT_EQ(replay_stage2_inputs(m, d.get(), wrong).error().code, "replay_mismatch");
 }
 
-// The reference's inverse dynamics at every 5th sample, the last and both sides of each contact change,
-// linear in between (TrackerConfig::reference_dynamics_stride): at those knots the strided reference is
-// the every-sample one bit for bit, between them on the line joining its knots.
+// The reference's inverse dynamics and grounding at every 5th sample, the last and both sides of each
+// contact change, linear in between (TrackerConfig::reference_dynamics_stride): the strided grounding moves
+// the root's height by far less than a millimetre from the every-sample one, so at the knots the strided
+// dynamics is the every-sample one to rounding (the dynamics does not change with a vertical shift of
+// the whole body and its contacts); between them it lies on the line joining its knots.
 TEST(TrackingReference, SolvesTheDynamicsAtKnotsAndIsLinearBetween) {
-  const Motion walk = feasible("walk_0.5", 2.0);
+  Motion walk = feasible("walk_0.5", 2.0);
+  for (auto& f : walk.frames) f.root_pos[2] += 0.008;  // hovering 8 mm, as real captures do: grounded back down
   const ModelPtr model = testing::default_gate().robot().model;
   const Stage1Config s1c;
   const Stage1Result s1 = run_stage1(g1(), walk, s1c).value();
   const TrackingReference all = build_tracking_reference(g1(), model.get(), walk, s1, s1c, 0.1, 1).value();
   const TrackingReference knot = build_tracking_reference(g1(), model.get(), walk, s1, s1c, 0.1, 5).value();
   ASSERT_EQ(all.samples(), knot.samples());
-  EXPECT_EQ(all.qpos, knot.qpos);  // only the dynamics is strided
   EXPECT_EQ(all.contacts, knot.contacts);
   const int n = all.samples();
+  double max_dz = 0;
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < all.nq; ++j) {
+      const std::size_t i = static_cast<std::size_t>(k * all.nq + j);
+      if (j != 2) EXPECT_EQ(all.qpos[i], knot.qpos[i]) << k << " " << j;
+      else max_dz = std::max(max_dz, std::abs(all.qpos[i] - knot.qpos[i]));
+    }
+  }
+  EXPECT_LT(max_dz, 1e-4);  // 0.012 mm here; without the line between knots, 6.4 mm
   const auto row = [](const std::vector<double>& v, int cols, int k) {
     return std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(k) * cols, v.begin() + static_cast<std::ptrdiff_t>(k + 1) * cols);
   };
@@ -155,7 +166,14 @@ TEST(TrackingReference, SolvesTheDynamicsAtKnotsAndIsLinearBetween) {
     const std::vector<double>* a = solved_and_strided.first;
     const std::vector<double>* b = solved_and_strided.second;
     const int cols = static_cast<int>(a->size()) / n;
-    for (int k : knots) EXPECT_EQ(row(*a, cols, k), row(*b, cols, k)) << k;
+    for (int k : knots) {
+      const std::vector<double> solved = row(*a, cols, k), strided = row(*b, cols, k);
+      for (int c = 0; c < cols; ++c) {
+        EXPECT_NEAR(strided[static_cast<std::size_t>(c)], solved[static_cast<std::size_t>(c)],
+                    max_dz + 1e-6 * (1 + std::abs(solved[static_cast<std::size_t>(c)])))
+            << "sample " << k << " column " << c;
+      }
+    }
     for (std::size_t i = 1; i < knots.size(); ++i) {
       const int lo = knots[i - 1], hi = knots[i];
       for (int k = lo + 1; k < hi; ++k) {

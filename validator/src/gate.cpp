@@ -142,10 +142,12 @@ Result<GateResult> Gate::run_unguarded(const Motion& motion, const GateOptions& 
     return make_error("motion_joint_count", "motion joint count differs from the robot's", "frames[0].joints");
   }
   const mjModel* m = robot_.model.get();
-  auto s1 = run_stage1(robot_, motion, config_.stage1);
+  // One scratch mjData for stage 1 and the reference: making one is a large allocation (its arena).
+  const DataPtr scratch = make_data(m);
+  auto s1 = run_stage1(robot_, motion, config_.stage1, scratch.get());
   if (!s1) return s1.error();
   auto ref = build_tracking_reference(robot_, m, motion, *s1, config_.stage1, config_.tracker.reference_smoothing_s,
-                                      config_.tracker.reference_dynamics_stride);
+                                      config_.tracker.reference_dynamics_stride, scratch.get());
   if (!ref) return ref.error();
   const double budget = options.assist_budget.value_or(config_.tracker.assist_budget);
   auto controller = controller_->make(robot_, budget);

@@ -49,15 +49,17 @@ void interpolate_between(const std::vector<int>& knots, std::initializer_list<st
 
 // Real references hover 5–20 mm above the floor or dip into it while a foot is planted. Tracking that
 // height literally makes the assist hold the robot up to a flawed reference, so the reference is
-// shifted vertically to put its lowest planted sole on the floor: per sample where stage 1 sees a
-// contact, interpolated through flight phases, clamped to ±max_shift_m (a deeper dip is stage 1's
-// floor-penetration violation, not something to repair), then averaged over ±window samples.
+// shifted vertically to put its lowest planted sole on the floor: at each knot where stage 1 sees a
+// contact, clamped to ±max_shift_m (a deeper dip is stage 1's floor-penetration violation, not something
+// to repair), linear between those knots and through flight phases, then averaged over ±window samples.
+// Solved at the dynamics' knots, not every sample: its kinematics at every 2-ms sample was the largest
+// cost left outside mj_step, and the average over ±window samples (several strides) smooths the lines.
 void ground_reference(const mjModel* m, const ContactLayout& cl, int root_z_adr, double max_shift_m, int window,
-                      TrackingReference& ref, mjData* d) {
+                      const std::vector<int>& knots, TrackingReference& ref, mjData* d) {
   const int n = ref.samples();
   std::vector<double> shift(static_cast<std::size_t>(n), 0.0);
   std::vector<int> known;
-  for (int k = 0; k < n; ++k) {
+  for (int k : knots) {
     const auto& flags = ref.contacts[static_cast<std::size_t>(k)];
     double low = 1e300;
     mju_copy(d->qpos, ref.qpos_at(k), m->nq);
@@ -123,14 +125,13 @@ std::vector<int> dynamics_knots(const TrackingReference& ref, int stride) {
 // the accelerations the solve reads are averaged over ±reference_smoothing_s, so they change little over
 // a stride, and the solve is most of the gate's cost outside mj_step (docs/validator.md, Speed).
 void fill_dynamics(const Robot& robot, const mjModel* m, const QposLayout& layout, const ContactLayout& cl,
-                   const Stage1Config& s1, int stride, TrackingReference& ref, mjData* d) {
+                   const Stage1Config& s1, const std::vector<int>& knots, TrackingReference& ref, mjData* d) {
   ContactDynamics dyn(m, layout, s1.dynamics);
   ref.feedforward.assign(static_cast<std::size_t>(ref.samples()) * m->nu, 0.0);
   ref.residual.assign(static_cast<std::size_t>(ref.samples()) * 6, 0.0);
   ref.com.resize(static_cast<std::size_t>(ref.samples()) * 3);
   ref.com_vel.resize(ref.com.size());
   ref.ang_vel.resize(ref.com.size());
-  const std::vector<int> knots = dynamics_knots(ref, stride);
   std::vector<ContactPoint> active;
   for (int k : knots) {
     active.clear();
@@ -153,7 +154,7 @@ void fill_dynamics(const Robot& robot, const mjModel* m, const QposLayout& layou
 
 Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjModel* m, const Motion& motion,
                                                    const Stage1Result& stage1, const Stage1Config& s1config,
-                                                   double accel_smoothing_s, int dynamics_stride) {
+                                                   double accel_smoothing_s, int dynamics_stride, mjData* scratch) {
   auto layout = qpos_layout(robot);
   if (!layout) return layout.error();
   auto traj = resample(motion, *layout, m, 1.0 / m->opt.timestep);
@@ -169,11 +170,13 @@ Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjM
   ref.qvel = std::move(traj->qvel);
   ref.qacc = std::move(traj->qacc);
   for (int k = 0; k < ref.samples(); ++k) ref.contacts.push_back(contacts_at(stage1.series, k * ref.dt));
-  DataPtr d = make_data(m);
-  ground_reference(m, *cl, layout->root_qpos_adr + 2, kMaxGroundShiftM, static_cast<int>(std::lround(0.05 / ref.dt)), ref,
-                   d.get());
+  DataPtr own;
+  mjData* d = scratch != nullptr ? scratch : (own = make_data(m)).get();
+  const std::vector<int> knots = dynamics_knots(ref, std::max(1, dynamics_stride));
+  ground_reference(m, *cl, layout->root_qpos_adr + 2, kMaxGroundShiftM, static_cast<int>(std::lround(0.05 / ref.dt)),
+                   knots, ref, d);
   moving_average_rows(ref.qacc, ref.nv, static_cast<int>(std::lround(accel_smoothing_s / ref.dt)));
-  fill_dynamics(robot, m, *layout, *cl, s1config, std::max(1, dynamics_stride), ref, d.get());
+  fill_dynamics(robot, m, *layout, *cl, s1config, knots, ref, d);
   return ref;
 }
 

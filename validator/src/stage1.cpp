@@ -48,9 +48,9 @@ double window_peak(const std::vector<double>& v, double window) {
 }
 
 void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLayout& contacts,
-                  const Samples& samples, const GroupFlags& flags, const Stage1Config& config, Stage1Result& r) {
+                  const Samples& samples, const GroupFlags& flags, const Stage1Config& config, mjData* d,
+                  Stage1Result& r) {
   const mjModel* m = robot.model.get();
-  DataPtr d = make_data(m);
   ContactDynamics dyn(m, layout, config.dynamics);
   const double mg = mass_of(m) * gravity_of(m);  // the unit the tracker's assist is measured in too
   const std::size_t nj = layout.joint_dof_adr.size();
@@ -72,12 +72,12 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
     if (config.body_support_height_m > 0) {
       const std::size_t feet = active.size();
       std::copy(samples.states.qpos_at(k), samples.states.qpos_at(k) + m->nq, d->qpos);
-      mj_kinematics(m, d.get());
-      body_support_points(m, d.get(), excluded, config.body_support_height_m, active);
+      mj_kinematics(m, d);
+      body_support_points(m, d, excluded, config.body_support_height_m, active);
       with_body += active.size() > feet ? 1 : 0;
     }
     with_contact += active.empty() ? 0 : 1;
-    const auto& res = dyn.solve(d.get(), samples.states.qpos_at(k), samples.states.qvel_at(k),
+    const auto& res = dyn.solve(d, samples.states.qpos_at(k), samples.states.qvel_at(k),
                                 samples.states.qacc_at(k), active);
     s.time_s.push_back(samples.states.time_at(k));
     s.frame.push_back(samples.frame[static_cast<std::size_t>(k)]);
@@ -119,7 +119,8 @@ void run_dynamics(const Robot& robot, const QposLayout& layout, const ContactLay
 
 }  // namespace
 
-Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const Stage1Config& config) {
+Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const Stage1Config& config,
+                                mjData* scratch) {
   if (motion.joint_count != static_cast<int>(robot.joint_qpos_adr.size()) || motion.frames.size() < 2)
     return make_error("stage1_joint_count", "the motion's joint count differs from the robot's", "joints");
   auto layout = qpos_layout(robot);
@@ -129,8 +130,9 @@ Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const 
   const mjModel* m = robot.model.get();
   Stage1Result r;
   try {
-    DataPtr d = make_data(m);
-    const auto kin = stage1::frame_kinematics(m, d.get(), *layout, motion, *contacts);
+    DataPtr own;
+    mjData* d = scratch != nullptr ? scratch : (own = make_data(m)).get();
+    const auto kin = stage1::frame_kinematics(m, d, *layout, motion, *contacts);
     const auto fit = stage1::fit_motion(motion, config.smoothing_cutoff_hz);
     r.smoothing_cutoff_hz = fit.cutoff_hz;
     stage1::ViolationLog log;
@@ -144,7 +146,7 @@ Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const 
     // The dynamics read the fit too: the forces of the motion, not of its capture noise.
     auto samples = id_samples(config.smoothing_cutoff_hz > 0 ? fit.smoothed : motion, *layout, m, config.id_rate_hz);
     if (!samples) return samples.error();
-    run_dynamics(robot, *layout, *contacts, *samples, stage1::dynamic_contacts(motion, groups, config), config, r);
+    run_dynamics(robot, *layout, *contacts, *samples, stage1::dynamic_contacts(motion, groups, config), config, d, r);
     stage1::check_torques(robot, r.series, samples->states.rate_hz, config, log);
     r.checks = log.checks();
     r.violations = log.sorted(config.max_violations_listed);

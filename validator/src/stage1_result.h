@@ -72,7 +72,10 @@ struct Stage1Result {
 
 /// Runs stage 1. `motion` must be valid (a reader or validate_motion built it) with the robot's joint
 /// count. Fails with `stage1_joint_count` or `robot_profile_invalid` (no usable foot sites); a motion
-/// that breaks the checks is a Stage1Result with violations, not an error.
-Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const Stage1Config& config = {});
+/// that breaks the checks is a Stage1Result with violations, not an error. `scratch`, when given, is an
+/// mjData of robot.model used for the kinematics and left in an arbitrary state (a gate run passes one
+/// scratch to every stage: making an mjData is a large allocation); otherwise stage 1 makes its own.
+Result<Stage1Result> run_stage1(const Robot& robot, const Motion& motion, const Stage1Config& config = {},
+                                mjData* scratch = nullptr);
 
 }  // namespace han::validator

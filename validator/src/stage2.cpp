@@ -51,7 +51,8 @@ class Simulation {
   Simulation(const Robot& robot, const mjModel* m, const TrackingReference& ref, TrackingController& ctl,
              const FallCriterion& fall, double fps, Stage2Inputs* record)
       : record_(record), robot_(robot), model_(copy_model(m)), m_(model_.get()), ref_(ref), ctl_(ctl), fall_(fall),
-        metrics_(robot, m_, ref, fps), d_(make_data(m_)), base_damping_(m->dof_damping, m->dof_damping + m->nv) {
+        d_(make_data(m_)), metrics_(robot, m_, ref, fps, d_.get()),
+        base_damping_(m->dof_damping, m->dof_damping + m->nv) {
     for (int a = 0; a < m_->nu; ++a) {
       const bool joint = m_->actuator_trntype[a] == mjTRN_JOINT;
       actuator_dof_.push_back(joint ? m_->jnt_dofadr[m_->actuator_trnid[2 * a]] : -1);
@@ -98,10 +99,11 @@ class Simulation {
     root_qadr_ = m_->jnt_qposadr[jnt];
     root_body_ = robot_.root_body_id;
     mj_resetData(m_, d_.get());
+    ctl_.reset(m_, ref_, d_.get());  // d_ as the controller's scratch, reset again below
+    mj_resetData(m_, d_.get());
     mju_copy(d_->qpos, ref_.qpos_at(0), m_->nq);
     mju_copy(d_->qvel, ref_.qvel_at(0), m_->nv);
     for (int w = 0; w < mjNWARNING; ++w) warnings_[w] = d_->warning[w].number;
-    ctl_.reset(m_, ref_);
     if (record_ != nullptr) {
       *record_ = Stage2Inputs{};
       record_->nq = m_->nq;
@@ -156,8 +158,8 @@ class Simulation {
   const TrackingReference& ref_;
   TrackingController& ctl_;
   FallCriterion fall_;
+  DataPtr d_;               ///< the simulated state; before start() resets it, the metrics' scratch
   Stage2Metrics metrics_;
-  DataPtr d_;
   ControlOutput out_;
   Stage2Result res_;
   std::vector<double> base_damping_;   ///< the robot's own passive damping per dof

@@ -23,7 +23,8 @@ double mean(const std::vector<double>& v) {
 
 }  // namespace
 
-Stage2Metrics::Stage2Metrics(const Robot& robot, const mjModel* m, const TrackingReference& ref, double fps)
+Stage2Metrics::Stage2Metrics(const Robot& robot, const mjModel* m, const TrackingReference& ref, double fps,
+                             mjData* scratch)
     : robot_(robot), m_(m), ref_(ref), fps_(fps) {
   weight_ = mass_of(m) * gravity_of(m);
   for (int f = 0; f < 2; ++f) foot_body_[f] = mj_name2id(m, mjOBJ_BODY, robot.profile.feet[f].body.c_str());
@@ -33,11 +34,10 @@ Stage2Metrics::Stage2Metrics(const Robot& robot, const mjModel* m, const Trackin
     if (s > last) break;
     eval_steps_.push_back(s);
   }
-  DataPtr d = make_data(m);
   for (int s : eval_steps_) {
-    mju_copy(d->qpos, ref.qpos_at(s), m->nq);
-    mj_kinematics(m, d.get());
-    ref_samples_.push_back(sample_of(d.get()));
+    mju_copy(scratch->qpos, ref.qpos_at(s), m->nq);
+    mj_kinematics(m, scratch);
+    ref_samples_.push_back(sample_of(scratch));
   }
   peak_ratio_.assign(robot.profile.joints.size(), 0.0);
   last_received_.assign(robot.profile.joints.size(), 0.0);

@@ -16,7 +16,9 @@ namespace han::validator {
 
 class Stage2Metrics {
  public:
-  Stage2Metrics(const Robot& robot, const mjModel* m, const TrackingReference& ref, double fps);
+  /// Computes the reference's body positions at each evaluated frame with the kinematics of `scratch`
+  /// (an mjData of `m`, left in an arbitrary state).
+  Stage2Metrics(const Robot& robot, const mjModel* m, const TrackingReference& ref, double fps, mjData* scratch);
   /// The state in `d` at control step `step` (kinematics computed); `last` is the command in force.
   void observe(const mjData* d, int step, const ControlOutput& last, double height_dev, double orient_dev,
                double horiz_dev);

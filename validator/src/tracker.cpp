@@ -18,11 +18,11 @@ class ResidualForceTracker final : public TrackingController {
  public:
   ResidualForceTracker(const Robot& robot, const TrackerConfig& c) : robot_(robot), c_(c) {}
 
-  void reset(const mjModel* m, const TrackingReference& ref) override {
+  void reset(const mjModel* m, const TrackingReference& ref, mjData* scratch) override {
     ref_ = &ref;
     assist_.reset(m, robot_, c_, ref);
     balance_.reset(m, robot_);
-    setup_joint_gains(m, ref);
+    setup_joint_gains(m, ref, scratch);
     outer_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (c_.outer_rate_hz * ref.dt))));
   }
 
@@ -54,10 +54,9 @@ class ResidualForceTracker final : public TrackingController {
 
   // kp from the torque limit; kd damps the dof's own inertia (mass-matrix diagonal at the first frame,
   // armature included) at the configured ratio, so light wrists and heavy hips are damped alike.
-  void setup_joint_gains(const mjModel* m, const TrackingReference& ref) {
-    DataPtr scratch = make_data(m);
+  void setup_joint_gains(const mjModel* m, const TrackingReference& ref, mjData* scratch) {
     mju_copy(scratch->qpos, ref.qpos_at(0), m->nq);
-    mj_forward(m, scratch.get());
+    mj_forward(m, scratch);
     std::vector<mjtNum> full(static_cast<std::size_t>(m->nv) * m->nv);
     mj_fullM(m, full.data(), scratch->qM);
     gains_.assign(static_cast<std::size_t>(m->nu), JointGain{});

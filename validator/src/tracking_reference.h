@@ -16,8 +16,11 @@ namespace han::validator {
 /// wrench spikes that no motion needs. The inverse dynamics (feedforward, residual wrench, CoM, its
 /// velocity, ω̄) is solved at every `dynamics_stride`-th sample, the last and both sides of every contact
 /// change, and linear in between (TrackerConfig::reference_dynamics_stride; 1 = every sample).
+/// `scratch`, when given, is an mjData of `m` for the kinematics (left in an arbitrary state); otherwise
+/// it makes its own.
 Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjModel* m, const Motion& motion,
                                                    const Stage1Result& stage1, const Stage1Config& s1config,
-                                                   double accel_smoothing_s = 0, int dynamics_stride = 1);
+                                                   double accel_smoothing_s = 0, int dynamics_stride = 1,
+                                                   mjData* scratch = nullptr);
 
 }  // namespace han::validator

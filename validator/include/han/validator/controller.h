@@ -64,8 +64,10 @@ struct ControlOutput {
 class TrackingController {
  public:
   virtual ~TrackingController() = default;
-  /// Called once with the (read-only, shared) model and the reference to track.
-  virtual void reset(const mjModel* m, const TrackingReference& ref) = 0;
+  /// Called once with the (read-only, shared) model and the reference to track. `scratch` is an mjData
+  /// of `m`, freshly reset, for set-up computations (the mass matrix at the first frame, say) so that a
+  /// controller need not allocate one; the gate reuses it after the call, so do not keep it.
+  virtual void reset(const mjModel* m, const TrackingReference& ref, mjData* scratch) = 0;
   /// Called before each physics step `step` (time step·dt); `d` holds the current state after
   /// mj_forward-level quantities (positions, velocities, kinematics, contacts) of that state.
   virtual void compute(const mjModel* m, const mjData* d, int step, ControlOutput& out) = 0;

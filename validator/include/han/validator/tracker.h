@@ -39,8 +39,9 @@ struct TrackerConfig {
   /// 0.1 s with the 1-cm dead band: docs/validator.md (G1 Moves assist).
   double reference_smoothing_s = 0.1;
   /// The reference's contact-consistent inverse dynamics (its feedforward torques, residual wrench and
-  /// centroidal targets) is solved at every this-many control samples, the last one and both sides of
-  /// every reference contact change, and linear in between; 1 = every sample. 5 (10 ms at 500 Hz): the
+  /// centroidal targets) and its grounding (the vertical shift that puts a planted sole on the floor) are
+  /// solved at every this-many control samples, the last one and both sides of every reference contact
+  /// change, and linear in between; 1 = every sample. 5 (10 ms at 500 Hz): the
   /// solve was the gate's main cost outside mj_step, and the accelerations it reads are averaged over
   /// ±reference_smoothing_s anyway (docs/validator.md, Speed). Part of the validatorId.
   int reference_dynamics_stride = 5;
