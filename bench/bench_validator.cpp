@@ -4,7 +4,7 @@
 // gate run) on a fresh mjData, so it does the same physics (checked: it ends in the gate's final state);
 // the old one runs the same number of steps from the same first state with zero torques (the robot
 // collapses, so its contact work differs); in wall time and in the thread's CPU time (the one to read on a
-// loaded machine). 2. `hanctl eval`'s runner on real motion
+// loaded machine), best of 5 alternated runs each. 2. `hanctl eval`'s runner on real motion
 // (the first N 10-s windows of a folder, 60 fps CSV): cases per second with 1 and with 2 worker threads,
 // three alternating runs, their ratios and the process CPU time of each. The load average is printed
 // beside both (the wall numbers mean little on a busy machine).
@@ -161,31 +161,29 @@ int main(int argc, char** argv) {
     return 1;
   }
   print_load();
-  // Wall and this thread's CPU time, best of 3 each (Gate::run works on the calling thread). On a loaded
-  // machine the CPU ratio is the one to read: the wall ratio carries whatever the scheduler gave each loop.
-  Timing gate_t{1e300, 1e300};
-  double sim_s = 0;
-  for (int rep = 0; rep < 3; ++rep) {
+  // Wall and this thread's CPU time, best of 5 each (Gate::run works on the calling thread), the gate and
+  // the replay alternated so that a slow spell of a shared host slows both rather than one of them. On a
+  // loaded machine the CPU ratio is the one to read: the wall ratio carries whatever the scheduler gave.
+  const mjModel* m = gate.robot().model.get();
+  hv::Stage2Inputs inputs;
+  (void)gate.run(*motion, hv::GateOptions{.assist_budget = std::nullopt, .keep_series = false, .record_inputs = &inputs});
+  const long steps = inputs.steps();
+  constexpr int kRepetitions = 5;
+  Timing gate_t{1e300, 1e300}, replay_t{1e300, 1e300};
+  double sim_s = 0, best_collapse = 1e300;
+  bool same = true;
+  for (int rep = 0; rep < kRepetitions; ++rep) {
     const double c0 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
     const auto t0 = std::chrono::steady_clock::now();
     auto r = gate.run(*motion, hv::GateOptions{.assist_budget = std::nullopt, .keep_series = false});
     keep_best(gate_t, {seconds_since(t0), cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - c0});
     sim_s = r->sim_seconds;
-  }
-  const double best_gate = gate_t.wall;
-  const mjModel* m = gate.robot().model.get();
-  hv::Stage2Inputs inputs;
-  (void)gate.run(*motion, hv::GateOptions{.assist_budget = std::nullopt, .keep_series = false, .record_inputs = &inputs});
-  const long steps = inputs.steps();
-  Timing replay_t{1e300, 1e300};
-  double best_collapse = 1e300;
-  bool same = true;
-  for (int rep = 0; rep < 3; ++rep) {
     bool rep_same = false;
     keep_best(replay_t, replay_loop(m, inputs, rep_same));
     same = same && rep_same;
-    best_collapse = std::min(best_collapse, collapse_loop(m, *motion, gate.robot(), steps));
+    if (rep < 3) best_collapse = std::min(best_collapse, collapse_loop(m, *motion, gate.robot(), steps));
   }
+  const double best_gate = gate_t.wall;
   const double best_replay = replay_t.wall;
   std::printf("motion %s: %.2f s simulated (%ld steps of %.4f s)\n", name.c_str(), sim_s, steps, m->opt.timestep);
   std::printf("gate run (stage 1 + reference + stage 2 + bands): %.3f s wall, real-time factor %.1f\n", best_gate,
