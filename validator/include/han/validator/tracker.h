@@ -41,11 +41,11 @@ struct TrackerConfig {
   /// The reference's contact-consistent inverse dynamics (its feedforward torques, residual wrench and
   /// centroidal targets) and its grounding (the vertical shift that puts a planted sole on the floor) are
   /// solved at every this-many control samples, the last one and both sides of every reference contact
-  /// change, and linear in between; 1 = every sample. 10 (20 ms at 500 Hz): the
+  /// change, and linear in between; 1 = every sample. 5 (10 ms at 500 Hz): the
   /// solve was the gate's main cost outside mj_step, and the accelerations it reads are averaged over
-  /// ±reference_smoothing_s anyway; 10 accepts every real dev window and fake that 5 did (docs/validator.md,
-  /// Speed). Part of the validatorId.
-  int reference_dynamics_stride = 10;
+  /// ±reference_smoothing_s anyway (docs/validator.md, Speed; 10 was measured and not taken: 3 more falls
+  /// on the long real clips for 2 % of speed). Part of the validatorId.
+  int reference_dynamics_stride = 5;
   /// No PD assist while the CoM is within this distance of the reference's (and the root within
   /// assist_deadband_rad of its orientation); beyond, the error minus the band drives the PD. 0 = none.
   double assist_deadband_m = 0.01;  ///< 1 cm: CoM errors at the capture's noise level get no PD force
