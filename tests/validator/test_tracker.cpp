@@ -189,6 +189,32 @@ TEST(TrackingReference, SolvesTheDynamicsAtKnotsAndIsLinearBetween) {
   EXPECT_GT(differ, 0);  // the samples between knots were not solved
 }
 
+// A gate run lends one mjData to stage 1 and the reference (run_stage1 / build_tracking_reference's
+// scratch): whatever an earlier run left in it, the results are those of a fresh one, bit for bit.
+TEST(TrackingReference, ScratchLeftByAnotherRunChangesNothing) {
+  const Motion walk = feasible("walk_0.5", 2.0);
+  const Motion sway = feasible("weight_shift", 1.0);
+  const ModelPtr model = testing::default_gate().robot().model;
+  const Stage1Config s1c;
+  const Stage1Result fresh_s1 = run_stage1(g1(), walk, s1c).value();
+  const TrackingReference fresh = build_tracking_reference(g1(), model.get(), walk, fresh_s1, s1c, 0.1, 5).value();
+
+  const DataPtr scratch = make_data(model.get());
+  const Stage1Result other = run_stage1(g1(), sway, s1c, scratch.get()).value();
+  ASSERT_TRUE(build_tracking_reference(g1(), model.get(), sway, other, s1c, 0.1, 5, scratch.get()).ok());
+  const Stage1Result lent_s1 = run_stage1(g1(), walk, s1c, scratch.get()).value();
+  const TrackingReference lent = build_tracking_reference(g1(), model.get(), walk, lent_s1, s1c, 0.1, 5, scratch.get()).value();
+
+  EXPECT_EQ(lent_s1.series.residual_g, fresh_s1.series.residual_g);
+  EXPECT_EQ(lent_s1.series.joint_torque, fresh_s1.series.joint_torque);
+  EXPECT_EQ(lent_s1.series.contacts, fresh_s1.series.contacts);
+  EXPECT_EQ(lent.qpos, fresh.qpos);
+  EXPECT_EQ(lent.feedforward, fresh.feedforward);
+  EXPECT_EQ(lent.residual, fresh.residual);
+  EXPECT_EQ(lent.com_vel, fresh.com_vel);
+  EXPECT_EQ(lent.ang_vel, fresh.ang_vel);
+}
+
 TEST(TrackerConfig, RoundTripsThroughJson) {
   TrackerConfig c;
   c.kp_per_limit = 3.5;
