@@ -3,6 +3,8 @@
 // them (hanctl fake's kinds) is caught. Stage 1 must read physics, not capture noise (issue 11).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "han/validator/eval.h"
@@ -58,6 +60,27 @@ TEST(RealMotion, G1MovesWindowsPassAndTheirFakesAreCaught) {
   std::printf("%s", format_eval_tables(s).c_str());
   EXPECT_EQ(s.real.cases, 4);
   EXPECT_EQ(s.fakes.cases, static_cast<int>(4 * fake_kind_names().size()));
+}
+
+// J_Dance12_LushLife's window at 20 s opens on a capture glitch: in its first three frames the root
+// steps 4 cm and the right shoulder swings at 43 rad/s and back. Started at the glitch's velocity the robot
+// fell (orientation) 0.112 s in; started at the velocity averaged over the reference smoothing window, as
+// the gate does, it tracks the window (docs/validator.md, "The start velocity").
+TEST(RealMotion, AWindowOpeningOnACaptureGlitchIsTracked) {
+  EvalLoadOptions o;
+  o.csv_fps = 60;
+  o.window_s = 4.0;
+  const fs::path file = kMoves / "J_Dance12_LushLife.csv";
+  ASSERT_TRUE(fs::exists(file)) << file;
+  const auto all = load_eval_file(file.string(), testing::g1(), o);
+  const auto it = std::find_if(all.begin(), all.end(), [](const EvalCase& c) { return std::abs(c.start_s - 20.0) < 1e-9; });
+  ASSERT_NE(it, all.end());
+  const auto rows = run_eval(testing::default_gate(), {*it}, EvalRunOptions{});
+  ASSERT_EQ(rows.size(), 1u);
+  std::string why;
+  for (const Reason& x : rows[0].reasons) why += x.text() + "; ";
+  EXPECT_TRUE(rows[0].ran && rows[0].survived) << rows[0].name << ": " << why;
+  EXPECT_GE(rows[0].band, Band::C) << why;
 }
 
 }  // namespace

@@ -175,7 +175,10 @@ Result<TrackingReference> build_tracking_reference(const Robot& robot, const mjM
   const std::vector<int> knots = dynamics_knots(ref, std::max(1, dynamics_stride));
   ground_reference(m, *cl, layout->root_qpos_adr + 2, kMaxGroundShiftM, static_cast<int>(std::lround(0.05 / ref.dt)),
                    knots, ref, d);
-  moving_average_rows(ref.qacc, ref.nv, static_cast<int>(std::lround(accel_smoothing_s / ref.dt)));
+  const int smoothing_half = static_cast<int>(std::lround(accel_smoothing_s / ref.dt));
+  // The start velocity: the same window the accelerations are averaged over, one-sided at the start.
+  if (smoothing_half > 0) ref.qvel_start = mean_of_first_rows(ref.qvel, ref.nv, smoothing_half + 1);
+  moving_average_rows(ref.qacc, ref.nv, smoothing_half);
   fill_dynamics(robot, m, *layout, *cl, s1config, knots, ref, d);
   return ref;
 }

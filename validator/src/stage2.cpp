@@ -102,7 +102,7 @@ class Simulation {
     ctl_.reset(m_, ref_, d_.get());  // d_ as the controller's scratch, reset again below
     mj_resetData(m_, d_.get());
     mju_copy(d_->qpos, ref_.qpos_at(0), m_->nq);
-    mju_copy(d_->qvel, ref_.qvel_at(0), m_->nv);
+    mju_copy(d_->qvel, ref_.start_qvel(), m_->nv);
     for (int w = 0; w < mjNWARNING; ++w) warnings_[w] = d_->warning[w].number;
     if (record_ != nullptr) {
       *record_ = Stage2Inputs{};

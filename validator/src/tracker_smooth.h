@@ -23,4 +23,16 @@ inline void moving_average_rows(std::vector<double>& rows, int cols, int half) {
   }
 }
 
+/// The mean of the first `count` rows (fewer when the array is shorter; empty when it has none).
+inline std::vector<double> mean_of_first_rows(const std::vector<double>& rows, int cols, int count) {
+  if (cols <= 0) return {};
+  const int n = std::min(count, static_cast<int>(rows.size()) / cols);
+  if (n <= 0) return {};
+  std::vector<double> mean(static_cast<std::size_t>(cols), 0.0);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < cols; ++c) mean[static_cast<std::size_t>(c)] += rows[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(c)];
+  for (double& v : mean) v /= n;
+  return mean;
+}
+
 }  // namespace han::validator

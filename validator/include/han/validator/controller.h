@@ -24,6 +24,10 @@ struct TrackingReference {
   double dt = 0.002;  ///< seconds between samples (= the model timestep)
   int nq = 0, nv = 0, nu = 0;
   std::vector<double> qpos, qvel, qacc;
+  /// nv: the velocity a run starts from, or empty for qvel_at(0). build_tracking_reference averages qvel
+  /// over the first reference_smoothing_s: a capture glitch in an episode's first frames is not the
+  /// motion's velocity, and a robot started at it is thrown before the controller can act.
+  std::vector<double> qvel_start;
   std::vector<double> feedforward;                     ///< samples×nu, or empty
   std::vector<std::array<std::uint8_t, 4>> contacts;   ///< per sample, or empty
   std::vector<double> com, com_vel;                    ///< samples×3: whole-body CoM and its velocity
@@ -36,6 +40,7 @@ struct TrackingReference {
   const double* qpos_at(int i) const { return qpos.data() + static_cast<std::ptrdiff_t>(i) * nq; }
   const double* qvel_at(int i) const { return qvel.data() + static_cast<std::ptrdiff_t>(i) * nv; }
   const double* qacc_at(int i) const { return qacc.data() + static_cast<std::ptrdiff_t>(i) * nv; }
+  const double* start_qvel() const { return qvel_start.empty() ? qvel_at(0) : qvel_start.data(); }
   const double* feedforward_at(int i) const {
     return feedforward.empty() ? nullptr : feedforward.data() + static_cast<std::ptrdiff_t>(i) * nu;
   }

@@ -12,7 +12,7 @@
 namespace han::validator {
 
 /// The validator's own version (bumped whenever the gate's numbers can change).
-inline constexpr const char* kValidatorVersion = "han-validator/0.3.0";
+inline constexpr const char* kValidatorVersion = "han-validator/0.4.0";
 
 struct ValidatorIdParts {
   std::string validator_version;
