@@ -1,4 +1,6 @@
 // Registry: signed LogCheckpoints. One checkpoint per tree size, ever (the signing record enforces it).
+#include <algorithm>
+
 #include "codec.h"
 #include "log_store.h"
 #include "registry_impl.h"
@@ -102,6 +104,20 @@ Result<std::vector<StoredCheckpoint>> Registry::checkpoints() const {
     auto& st = db.q(kAll.c_str());
     while (st.step()) out.push_back(checkpoint_row(st));
     return out;
+  });
+}
+
+Result<CheckpointPage> Registry::checkpoints(std::uint64_t start, std::uint64_t count) const {
+  return impl_->read([&](sql::Db& db) -> Result<CheckpointPage> {
+    static const std::string kPage = std::string(kSelect) + "ORDER BY tree_size LIMIT ?2 OFFSET ?1";
+    CheckpointPage page;
+    auto& total = db.q("SELECT COUNT(*) FROM checkpoints");
+    if (total.step()) page.total = total.u64(0);
+    // Both bounds below the row count, so neither reaches SQL as a negative (unbounded) int64.
+    if (start >= page.total || count == 0) return page;
+    auto& st = db.q(kPage.c_str(), start, std::min(count, page.total - start));
+    while (st.step()) page.checkpoints.push_back(checkpoint_row(st));
+    return page;
   });
 }
 

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <limits>
+
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
 #include "db_backend.h"
@@ -155,6 +158,19 @@ TEST_F(LogTest, CheckpointsOncePerSize) {
   EXPECT_EQ(c3.checkpoint.tree_size, 3u);
   EXPECT_EQ(reg->checkpoints().value().size(), 2u);
   EXPECT_EQ(reg->latest_checkpoint().value()->checkpoint.tree_size, 3u);
+  // Pages, oldest first, with the total; bounds past the end (even 2^64 − 1) give an empty page.
+  const auto first = reg->checkpoints(0, 1).value();
+  EXPECT_EQ(first.total, 2u);
+  ASSERT_EQ(first.checkpoints.size(), 1u);
+  EXPECT_EQ(first.checkpoints[0].checkpoint.tree_size, 2u);
+  const auto rest = reg->checkpoints(1, 5).value();
+  ASSERT_EQ(rest.checkpoints.size(), 1u);
+  EXPECT_EQ(rest.checkpoints[0].checkpoint.tree_size, 3u);
+  EXPECT_EQ(rest.checkpoints[0].digest, c3.digest);
+  EXPECT_EQ(reg->checkpoints(0, std::numeric_limits<std::uint64_t>::max()).value().checkpoints.size(), 2u);
+  EXPECT_TRUE(reg->checkpoints(2, 1).value().checkpoints.empty());
+  EXPECT_TRUE(reg->checkpoints(std::numeric_limits<std::uint64_t>::max(), std::numeric_limits<std::uint64_t>::max()).value().checkpoints.empty());
+  EXPECT_EQ(reg->checkpoints(std::numeric_limits<std::uint64_t>::max(), 1).value().total, 2u);
   // A failing signer leaves no checkpoint behind.
   accept(3);
   auto failing = [](const Bytes32&) -> Result<std::vector<Signature>> { return make_error("keystore_locked", "no key"); };

@@ -89,14 +89,12 @@ Answer consistency(const registry::Registry& reg, const Request& req) {
 Answer checkpoints(const registry::Registry& reg, const Request& req) {
   auto page = page_query(req);
   if (auto* a = std::get_if<Answer>(&page)) return *a;
-  auto all = reg.checkpoints();
-  if (!all) return library_error(all.error());
-  nlohmann::json list = nlohmann::json::array();
   const auto [from, count] = std::get<Page>(page);
-  for (std::uint64_t i = from; i < all->size() && i < from + count; ++i) {
-    list.push_back(checkpoint_json((*all)[i], reg.config().domain));
-  }
-  return Answer{200, {{"total", all->size()}, {"start", from}, {"checkpoints", std::move(list)}}, {}};
+  auto got = reg.checkpoints(from, count);
+  if (!got) return library_error(got.error());
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& cp : got->checkpoints) list.push_back(checkpoint_json(cp, reg.config().domain));
+  return Answer{200, {{"total", got->total}, {"start", from}, {"checkpoints", std::move(list)}}, {}};
 }
 
 }  // namespace

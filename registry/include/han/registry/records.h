@@ -96,6 +96,12 @@ struct StoredCheckpoint {
   std::vector<Signature> signatures;
 };
 
+/// A page of the stored checkpoints, oldest first, and how many are stored in all.
+struct CheckpointPage {
+  std::uint64_t total = 0;
+  std::vector<StoredCheckpoint> checkpoints;
+};
+
 /// What a signature was made for; one digest per (kind, subject), ever.
 enum class SigningKind : std::uint8_t { attestation, checkpoint };
 

@@ -97,6 +97,9 @@ class Registry {
   Result<std::optional<StoredCheckpoint>> latest_checkpoint() const;
   Result<std::optional<StoredCheckpoint>> checkpoint_at(std::uint64_t tree_size) const;
   Result<std::vector<StoredCheckpoint>> checkpoints() const;
+  /// At most `count` checkpoints from the `start`-th oldest (0-based), read as one page: a public route
+  /// serves these, and the table grows by one row per checkpoint for the life of the log.
+  Result<CheckpointPage> checkpoints(std::uint64_t start, std::uint64_t count) const;
 
   // --- Devices (SPEC §2 step 3, §3) ---
   /// Binds binding.device to binding.contributor; `signature` must recover to the contributor over the
