@@ -10,6 +10,8 @@
 
 #include "commands.h"
 #include "key_files.h"
+#include "han/eip712/uint256.h"
+#include "han/gateway/config.h"
 #include "han/gateway/log_json.h"
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
@@ -32,7 +34,7 @@ std::unique_ptr<han::registry::Registry> open_db(const std::string& path) {
 struct Options {
   std::string db;
   std::optional<std::uint64_t> size, index, from, to;
-  std::string proof_file, root, root1, root2, acked_file, signer, oracles;
+  std::string proof_file, root, root1, root2, acked_file, signer, oracles, config, chain_id, contract;
   std::size_t quorum = 1;
   std::vector<std::string> checkpoints;
 };
@@ -79,6 +81,24 @@ Bytes32 root_option(const std::string& hex, const char* flag) {
   return *r;
 }
 
+// The EIP-712 domain the log's checkpoints are signed under, from one source: the registry's recorded domain
+// (--db, what the gateway signs with), the gateway config's [domain] (--config), or --chain-id and --contract
+// with SPEC §3's name and version. Never the checkpoint's own: the oracle key may sign for other deployments.
+han::eip712::Domain log_domain(const Options& o) {
+  const bool explicit_domain = !o.chain_id.empty() || !o.contract.empty();
+  if (int(!o.db.empty()) + int(!o.config.empty()) + int(explicit_domain) != 1)
+    throw ExitError{2, "--checkpoint needs the log's EIP-712 domain from exactly one of: --db FILE|URI (the "
+                       "registry's), --config FILE (the gateway's [domain]), or --chain-id N --contract 0xADDRESS"};
+  if (!o.db.empty()) return open_db(o.db)->config().domain;
+  if (!o.config.empty()) return take(han::gateway::load_gateway_config(o.config), 2, "--config").registry.domain;
+  if (o.chain_id.empty() || o.contract.empty())
+    throw ExitError{2, "--chain-id and --contract go together (the log's EIP-712 domain)"};
+  han::eip712::Domain d;
+  d.chain_id = take(han::parse_uint256_decimal(o.chain_id), 2, "--chain-id");
+  d.verifying_contract = take(han::Address::parse(o.contract), 2, "--contract");
+  return d;
+}
+
 TrustedRoots trusted_roots(const Options& o, std::uint64_t size_a, std::uint64_t size_b) {
   TrustedRoots t;
   if (!o.root.empty()) t.add(size_a, root_option(o.root, "--root"), "--root");
@@ -97,9 +117,10 @@ TrustedRoots trusted_roots(const Options& o, std::uint64_t size_a, std::uint64_t
   if (!signer) {
     take(han::registry::check_oracle_set(set), 2, "--oracles/--quorum");
   }
+  const han::eip712::Domain domain = log_domain(o);
   for (const auto& file : o.checkpoints) {
-    const auto cp = take(signer ? han::registry::verify_checkpoint_document(read_input(file), *signer)
-                                : han::registry::verify_checkpoint_document(read_input(file), set),
+    const auto cp = take(signer ? han::registry::verify_checkpoint_document(read_input(file), *signer, domain)
+                                : han::registry::verify_checkpoint_document(read_input(file), set, domain),
                          1);
     t.add(cp.tree_size, cp.root, file);
   }
@@ -203,6 +224,13 @@ void register_log_commands(CLI::App& app) {
                          "Oracle set (comma-separated): each checkpoint needs --quorum distinct signers of it");
   verify_cmd->add_option("--quorum", opts->quorum, "Distinct oracle signatures a checkpoint needs (with --oracles)")
       ->capture_default_str();
+  // A --checkpoint is trusted only under the log's own domain, from exactly one of these (never the document's).
+  verify_cmd->add_option("--db", opts->db,
+                         "With --checkpoint: the registry (file or postgresql:// URI) whose domain it must have");
+  verify_cmd->add_option("--config", opts->config,
+                         "With --checkpoint: the gateway config (TOML) whose [domain] it must have");
+  verify_cmd->add_option("--chain-id", opts->chain_id, "With --checkpoint and --contract: the domain's chainId");
+  verify_cmd->add_option("--contract", opts->contract, "With --checkpoint and --chain-id: the domain's verifyingContract");
   verify_cmd->callback([opts] { verify(*opts); });
 
   auto* db = app.add_subcommand("db", "Registry database maintenance");

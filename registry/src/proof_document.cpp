@@ -4,7 +4,6 @@
 
 #include "han/eip712/json_strict.h"
 #include "han/eip712/oracle_types.h"
-#include "han/eip712/uint256.h"
 
 namespace han::registry {
 namespace {
@@ -67,31 +66,6 @@ Result<ProofDocument> consistency(const json& doc) {
   return ProofDocument{ConsistencyProofDocument{*size1, *size2, std::move(*proof)}};
 }
 
-// The domain the checkpoint names; the signature (checked against a trusted signer) vouches for it.
-Result<eip712::Domain> domain_of(const json& doc) {
-  const json& d = doc.contains("domain") ? doc["domain"] : json();
-  auto fail = [](const char* f) { return make_error("invalid_checkpoint", "domain field missing or malformed", f); };
-  if (!d.is_object() || !d.contains("name") || !d["name"].is_string()) return fail("typedData.domain.name");
-  if (!d.contains("version") || !d["version"].is_string()) return fail("typedData.domain.version");
-  eip712::Domain out;
-  out.name = d["name"].get<std::string>();
-  out.version = d["version"].get<std::string>();
-  const json& chain = d.contains("chainId") ? d["chainId"] : json();
-  if (chain.is_number_unsigned()) {
-    out.chain_id = chain.get<std::uint64_t>();
-  } else {
-    if (!chain.is_string()) return fail("typedData.domain.chainId");
-    auto parsed = parse_uint256_decimal(chain.get<std::string>());
-    if (!parsed) return fail("typedData.domain.chainId");
-    out.chain_id = *parsed;
-  }
-  const json& contract = d.contains("verifyingContract") ? d["verifyingContract"] : json();
-  auto address = contract.is_string() ? Address::parse(contract.get<std::string>()) : Result<Address>(Error{});
-  if (!address) return fail("typedData.domain.verifyingContract");
-  out.verifying_contract = *address;
-  return out;
-}
-
 }  // namespace
 
 Result<ProofDocument> parse_proof_document(std::string_view text) {
@@ -132,16 +106,16 @@ Result<std::vector<Signature>> signatures_of(const json& doc) {
   return out;
 }
 
-Result<SignedCheckpoint> parse_signed_checkpoint(std::string_view text) {
+// The domain is the caller's, never the document's: a checkpoint the same key signed for another deployment
+// (another chainId, verifyingContract, name or version) is refused with domain_mismatch.
+Result<SignedCheckpoint> parse_signed_checkpoint(std::string_view text, const eip712::Domain& expected) {
   auto doc = eip712::parse_json_strict(text);
   if (!doc) return doc.error();
   if (!doc->is_object() || !doc->contains("typedData"))
     return make_error("invalid_checkpoint", "expected {\"typedData\", \"signatures\"}", "");
   const json& typed = (*doc)["typedData"];
   if (!typed.is_object()) return make_error("invalid_checkpoint", "typedData must be an object", "typedData");
-  auto domain = domain_of(typed);
-  if (!domain) return domain.error();
-  auto checkpoint = eip712::log_checkpoint_from_typed_data(typed, *domain);
+  auto checkpoint = eip712::log_checkpoint_from_typed_data(typed, expected);
   if (!checkpoint) {
     Error e = checkpoint.error();
     e.field = "typedData." + e.field;
@@ -149,13 +123,14 @@ Result<SignedCheckpoint> parse_signed_checkpoint(std::string_view text) {
   }
   auto sigs = signatures_of(*doc);
   if (!sigs) return sigs.error();
-  return SignedCheckpoint{*checkpoint, eip712::digest(*checkpoint, *domain), std::move(*sigs)};
+  return SignedCheckpoint{*checkpoint, eip712::digest(*checkpoint, expected), std::move(*sigs)};
 }
 
 }  // namespace
 
-Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Address& signer) {
-  auto cp = parse_signed_checkpoint(text);
+Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Address& signer,
+                                               const eip712::Domain& expected) {
+  auto cp = parse_signed_checkpoint(text, expected);
   if (!cp) return cp.error();
   for (const auto& sig : cp->signatures) {
     auto recovered = recover_signer(cp->digest, sig);
@@ -165,8 +140,9 @@ Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Addr
   return make_error("signer_mismatch", "checkpoint not signed by the trusted signer", "signature");
 }
 
-Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const OracleSet& oracles) {
-  auto cp = parse_signed_checkpoint(text);
+Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const OracleSet& oracles,
+                                               const eip712::Domain& expected) {
+  auto cp = parse_signed_checkpoint(text, expected);
   if (!cp) return cp.error();
   if (auto q = require_quorum(cp->digest, cp->signatures, oracles); !q) return q.error();
   return TrustedRoot{cp->checkpoint.tree_size, cp->checkpoint.root_hash};

@@ -238,7 +238,8 @@ TEST_F(Quorum, CheckpointIsCosignedPublishedAndStoredOnChain) {
   std::string oracles;
   for (int i = 0; i < 3; ++i) oracles += (i ? "," : "") + g->oracles[i].address().checksummed();
   auto [code, out] = run_env({HAN_HANCTL, "log", "verify", "--proof", proof_file, "--checkpoint", cp_file, "--oracles",
-                              oracles, "--quorum", "2"},
+                              oracles, "--quorum", "2", "--chain-id", to_decimal(k->domain.chain_id), "--contract",
+                              k->domain.verifying_contract.checksummed()},
                              {}, k->leader->file("lv.txt"));
   EXPECT_EQ(code, 0) << out;
 

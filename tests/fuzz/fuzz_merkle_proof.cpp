@@ -34,7 +34,9 @@ han::Bytes32 root_of(std::uint64_t n) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   static const han::Address kSigner = han::Address::parse("0x00000000000000000000000000000000000000aa").value();
-  (void)han::registry::verify_checkpoint_document(text, kSigner);
+  // The corpus checkpoints' domain: the defaults with this contract, so that a mutated domain meets domain_mismatch.
+  static const han::eip712::Domain kDomain{"Humanoid Network Oracle", "1", 84532, kSigner};
+  (void)han::registry::verify_checkpoint_document(text, kSigner, kDomain);
   auto doc = han::registry::parse_proof_document(text);
   if (!doc) return 0;
   if (const auto* p = std::get_if<han::registry::InclusionProofDocument>(&*doc)) {

@@ -302,7 +302,7 @@ function tmpJson(name, value) {
 function verifyWithHanctl(proof, a, b) {
   const served = (c) => ({ typedData: c.typedData, signatures: c.signatures });  // as GET /v1/log/checkpoint gave it
   const args = ["log", "verify", "--proof", tmpJson("consistency.json", proof), "--checkpoint", tmpJson("cp_a.json", served(a)),
-                "--checkpoint", tmpJson("cp_b.json", served(b)), "--signer", first.oracle];
+                "--checkpoint", tmpJson("cp_b.json", served(b)), "--signer", first.oracle, "--db", db];
   const r = hanctlRun(args);
   check(r.status === 0 && r.stdout.toString().trim() === "ok", `hanctl log verify: ${a.treeSize} → ${b.treeSize} (${r.stderr})`);
 }
@@ -322,7 +322,7 @@ function checkCli(answers, final) {
   check(prove.status === 0, `hanctl log prove --db URI (${prove.stderr})`);
   const verify = hanctlRun(["log", "verify", "--proof", tmpJson("inclusion.json", JSON.parse(prove.stdout.toString() || "{}")),
                             "--checkpoint", tmpJson("final.json", { typedData: final[0].typedData, signatures: final[0].signatures }),
-                            "--signer", first.oracle]);
+                            "--signer", first.oracle, "--db", db]);
   check(verify.status === 0, `hanctl log verify: leaf 7 in the final checkpoint (${verify.stderr})`);
   const audit = hanctlRun(["audit", "--db", db, "--oracles", first.oracle, "--quorum", "1", "--json"]);
   const report = audit.status === 0 ? JSON.parse(audit.stdout.toString()) : {};

@@ -129,7 +129,7 @@ TEST_F(CliTest, VerifyAgainstASignedCheckpoint) {
   ASSERT_EQ(inc.code, 0) << inc.out;
   write("inc.json", inc.out);
   const std::string signer = oracle.address().checksummed();
-  const std::string base = "log verify --proof " + dir.file("inc.json") + " --checkpoint ";
+  const std::string base = "log verify --proof " + dir.file("inc.json") + " --db " + db_arg + " --checkpoint ";
   const CliRun good = hanctl(base + dir.file("cp.json") + " --signer " + signer);
   EXPECT_EQ(good.code, 0) << good.out;
   EXPECT_EQ(hanctl(base + dir.file("cp.json")).code, 2);  // no --signer: nothing to trust it by
@@ -137,6 +137,60 @@ TEST_F(CliTest, VerifyAgainstASignedCheckpoint) {
   EXPECT_EQ(other.code, 1);
   EXPECT_NE(other.out.find("signer_mismatch"), std::string::npos) << other.out;
   EXPECT_EQ(hanctl(base + dir.file("forged.json") + " --signer " + signer).code, 1);
+}
+
+// Review defect: `log verify --checkpoint` trusted a checkpoint the oracle signed under any domain (the one the
+// document names). The log's domain now comes from --db, --config or --chain-id + --contract, and nothing else.
+TEST_F(CliTest, VerifyTrustsACheckpointOnlyUnderTheLogsDomain) {
+  const RegistryConfig cfg = test_config();
+  const auto oracle = key_from_seed("oracle");
+  auto reg = Registry::open_read_only(db).value();
+  const eip712::LogCheckpoint cp{8, reg->log_root(8).value(), kTge + 100};
+  reg.reset();
+  auto write_signed = [&](const std::string& name, const eip712::Domain& d) {
+    write(name, nlohmann::json{{"typedData", eip712::to_typed_data(cp, d)},
+                               {"signature", sign_digest(oracle, eip712::digest(cp, d)).hex()}}
+                    .dump());
+  };
+  write_signed("cp.json", cfg.domain);
+  eip712::Domain chain = cfg.domain, contract = cfg.domain, name = cfg.domain;
+  chain.chain_id = 31337;
+  contract.verifying_contract = Address::parse("0x000000000000000000000000000000000000dEaD").value();
+  name.name = "Some Testnet Deployment";
+  write_signed("chain.json", chain);
+  write_signed("contract.json", contract);
+  write_signed("name.json", name);
+  const CliRun inc = hanctl("log prove --db " + db_arg + " --index 5 --size 8");
+  ASSERT_EQ(inc.code, 0) << inc.out;
+  write("inc.json", inc.out);
+  write("gateway.toml", "[domain]\nchain_id = " + to_decimal(cfg.domain.chain_id) +
+                            "\nverifying_contract = \"" + cfg.domain.verifying_contract.checksummed() + "\"\n");
+  const std::string base = "log verify --proof " + dir.file("inc.json") + " --signer " +
+                           oracle.address().checksummed() + " --checkpoint ";
+  const std::string explicit_domain = " --chain-id " + to_decimal(cfg.domain.chain_id) + " --contract " +
+                                      cfg.domain.verifying_contract.checksummed();
+  for (const std::string& source : {" --db " + db_arg, " --config " + dir.file("gateway.toml"), explicit_domain}) {
+    const CliRun good = hanctl(base + dir.file("cp.json") + source);
+    EXPECT_EQ(good.code, 0) << source << good.out;
+    EXPECT_EQ(good.out, "ok\n") << source;
+    for (const char* other : {"chain", "contract", "name"}) {
+      const CliRun r = hanctl(base + dir.file(std::string(other) + ".json") + source);
+      EXPECT_EQ(r.code, 1) << other << source << r.out;
+      EXPECT_NE(r.out.find("domain_mismatch"), std::string::npos) << other << source << r.out;
+      EXPECT_EQ(r.out.find("ok\n"), std::string::npos) << r.out;
+    }
+  }
+  // No way to know the log's domain, or two of them: refused before any checkpoint is read.
+  for (const std::string& args : {std::string(), std::string(" --chain-id 84532"),
+                                  " --contract " + cfg.domain.verifying_contract.checksummed(),
+                                  " --db " + db_arg + explicit_domain}) {
+    const CliRun r = hanctl(base + dir.file("cp.json") + args);
+    EXPECT_EQ(r.code, 2) << args << r.out;
+    EXPECT_NE(r.out.find("domain"), std::string::npos) << args << r.out;
+    EXPECT_EQ(r.out.find("ok\n"), std::string::npos) << r.out;
+  }
+  // A root given directly needs no domain.
+  EXPECT_EQ(hanctl("log verify --proof " + dir.file("inc.json") + " --root " + cp.root_hash.hex()).code, 0);
 }
 
 // Issue 9, defect 5: an --acked file with a line that does not parse fails the check.

@@ -6,6 +6,7 @@
 
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
+#include "han/registry/proof_document.h"
 #include "db_backend.h"
 
 using namespace han;
@@ -163,6 +164,42 @@ TEST_F(LogTest, CheckpointsOncePerSize) {
   reg.reset();
   const auto report = check_integrity(db_in(dir, "r.db")).value();
   EXPECT_TRUE(report.ok()) << report.failures.front();
+}
+
+// Review defect: the checkpoint verifier took the domain out of the document, so a LogCheckpoint the same oracle
+// key signed for another deployment (another chainId, verifyingContract, name or version) became a trusted root.
+TEST_F(LogTest, CheckpointDocumentIsTrustedOnlyUnderTheLogsDomain) {
+  accept(0);
+  const auto cp = reg->make_checkpoint(kTge + 2000, signer()).value().checkpoint;
+  auto document = [&](const eip712::Domain& d) {
+    return nlohmann::json{{"typedData", eip712::to_typed_data(cp, d)},
+                          {"signature", sign_digest(oracle, eip712::digest(cp, d)).hex()}}
+        .dump();
+  };
+  const OracleSet one{{oracle.address()}, 1};
+  std::vector<std::pair<eip712::Domain, std::string>> others(4, {cfg.domain, ""});
+  others[0].first.chain_id = 31337;
+  others[0].second = "typedData.domain.chainId";
+  others[1].first.verifying_contract = Address::parse("0x000000000000000000000000000000000000dEaD").value();
+  others[1].second = "typedData.domain.verifyingContract";
+  others[2].first.name = "Some Testnet Deployment";
+  others[2].second = "typedData.domain.name";
+  others[3].first.version = "9";
+  others[3].second = "typedData.domain.version";
+  for (const auto& [domain, field] : others) {
+    const std::string text = document(domain);
+    for (const auto& r : {verify_checkpoint_document(text, oracle.address(), cfg.domain),
+                          verify_checkpoint_document(text, one, cfg.domain)}) {
+      ASSERT_FALSE(r.ok()) << field;
+      EXPECT_EQ(r.error().code, "domain_mismatch") << field;
+      EXPECT_EQ(r.error().field, field);
+    }
+  }
+  const auto good = verify_checkpoint_document(document(cfg.domain), oracle.address(), cfg.domain);
+  ASSERT_TRUE(good.ok()) << good.error().code;
+  EXPECT_EQ(good->tree_size, 1u);
+  EXPECT_EQ(good->root, cp.root_hash);
+  EXPECT_TRUE(verify_checkpoint_document(document(cfg.domain), one, cfg.domain).ok());
 }
 
 TEST_F(LogTest, RejectionLeavesOnlyItsRecord) {

@@ -6,8 +6,11 @@
 // Proof JSON: {"type":"inclusion","leaf_index":I,"tree_size":N,"leaf_hash":"0x…","proof":["0x…",…],
 //              "root":"0x…"?} or {"type":"consistency","size1":M,"size2":N,"proof":[…],"root1"?,"root2"?}.
 // Checkpoint JSON: {"typedData": <LogCheckpoint eth_signTypedData_v4 document>, "signatures": ["0x…", …]}
-// (as the gateway serves it; a single "signature" is read too).
-// Error codes: the json_strict.h codes, invalid_proof_document, invalid_checkpoint, signer_mismatch.
+// (as the gateway serves it; a single "signature" is read too). Its domain must be the caller's `expected`
+// one (the log's: the registry's recorded domain): the document's own domain vouches for nothing, since the
+// same oracle key may sign for other deployments.
+// Error codes: the json_strict.h and typed_data.h codes, invalid_proof_document, invalid_checkpoint,
+// domain_mismatch (field typedData.domain.<name|version|chainId|verifyingContract>), signer_mismatch.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "han/eip712/bytes.h"
+#include "han/eip712/oracle_types.h"
 #include "han/eip712/secp256k1.h"
 #include "han/registry/quorum.h"
 
@@ -44,11 +48,13 @@ struct TrustedRoot {
   Bytes32 root;
 };
 
-/// Reads a signed LogCheckpoint document and returns its (tree size, root) only when one of its
-/// signatures recovers to `signer` (`signer_mismatch` otherwise).
-Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Address& signer);
+/// Reads a signed LogCheckpoint document and returns its (tree size, root) only when its domain is `expected`
+/// (`domain_mismatch` otherwise) and one of its signatures recovers to `signer` (`signer_mismatch` otherwise).
+Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const Address& signer,
+                                               const eip712::Domain& expected);
 /// The same for a quorum: every signature valid and from `oracles`, at least m distinct (require_quorum's
 /// errors: quorum_not_met, signer_not_oracle, duplicate_signer, bad_signature).
-Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const OracleSet& oracles);
+Result<TrustedRoot> verify_checkpoint_document(std::string_view text, const OracleSet& oracles,
+                                               const eip712::Domain& expected);
 
 }  // namespace han::registry
