@@ -33,8 +33,9 @@ std::string to_hex(ByteView bytes) {
 }
 
 Result<Bytes> from_hex(std::string_view hex) {
-  if (hex.size() < 2 || hex[0] != '0' || (hex[1] != 'x' && hex[1] != 'X'))
-    return make_error("invalid_hex", "hex string must start with 0x");
+  // Lower-case 0x only: viem refuses 0X for bytesN and addresses, eth-sig-util for signatures, and for bytes
+  // ethers and viem hash "0X…" differently, so a document using it has no single digest.
+  if (!hex.starts_with("0x")) return make_error("invalid_hex", "hex string must start with 0x");
   hex.remove_prefix(2);
   if (hex.size() % 2 != 0) return make_error("invalid_hex", "hex string has an odd number of digits");
   Bytes out(hex.size() / 2);

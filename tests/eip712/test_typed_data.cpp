@@ -5,6 +5,7 @@
 
 #include "han/eip712/hash.h"
 #include "han/eip712/json_strict.h"
+#include "han/eip712/secp256k1.h"
 #include "han/eip712/typed_data.h"
 
 using namespace han;
@@ -139,6 +140,23 @@ TEST(TypedData, BytesAndAddresses) {
   // bytesN is right-padded, bytes is hashed: they differ for the same input.
   EXPECT_NE(eip712::hash_typed_data(single("bytes4", "0x12345678"))->digest,
             eip712::hash_typed_data(single("bytes", "0x12345678"))->digest);
+}
+
+// Review defect: from_hex took an upper-case 0X prefix. viem refuses it for bytesN and addresses, eth-sig-util
+// for signatures, and ethers and viem hash a "0X…" bytes value differently (tests/node/crosscheck.mjs).
+TEST(TypedData, UpperCaseHexPrefixIsRefused) {
+  const std::string lower_address = "cd2a3d9f938e13cd947ec05abc7fe734df8dd826";
+  ASSERT_TRUE(eip712::hash_typed_data(single("address", "0x" + lower_address)).ok());
+  ASSERT_TRUE(eip712::hash_typed_data(single("bytes", "0x1234")).ok());
+  expect_error(single("bytes4", "0X12345678"), "invalid_hex", "message.x");
+  expect_error(single("bytes32", "0X" + std::string(64, 'a')), "invalid_hex", "message.x");
+  expect_error(single("bytes", "0X1234"), "invalid_hex", "message.x");
+  expect_error(single("address", "0X" + lower_address), "invalid_address", "message.x");
+  const std::string sig = std::string(128, '1') + "1b";
+  ASSERT_TRUE(Signature::from_hex("0x" + sig).ok());
+  EXPECT_EQ(Signature::from_hex("0X" + sig).error().code, "invalid_signature");
+  EXPECT_EQ(Bytes32::from_hex("0X" + std::string(64, 'a')).error().code, "invalid_hex");
+  EXPECT_EQ(from_hex("0X").error().code, "invalid_hex");
 }
 
 TEST(TypedData, ArraysFixedDynamicAndNested) {

@@ -203,6 +203,10 @@ withUnused.doc.types.Unused = [{ name: "y", type: "uint8" }];
 negatives.push({ what: "unused type", ...withUnused });
 const undefinedType = single("Missing", {});
 negatives.push({ what: "undefined type", ...undefinedType });
+// An upper-case 0X prefix: viem refuses it for bytesN and addresses (ethers takes it), so hanctl must too.
+negatives.push({ what: "0X bytes32", ...single("bytes32", "0X" + "11".repeat(32)) });
+negatives.push({ what: "0X bytes4", ...single("bytes4", "0X12345678") });
+negatives.push({ what: "0X address", ...single("address", "0Xcd2a3d9f938e13cd947ec05abc7fe734df8dd826") });
 const results = hanctlBatch(["hash-typed", "--batch"], negatives.map((n) => n.doc));
 negatives.forEach((n, k) => {
   const refused = libraryRejections(n.doc, n.domainFields);
@@ -210,6 +214,22 @@ negatives.forEach((n, k) => {
   check(!!results[k].error, `negative "${n.what}": refused by ${refused.join(", ")} but hanctl accepted it`, n.doc);
 });
 counts.negatives = negatives.length;
+// "0X…" bytes: no library throws, but they disagree on its digest (ethers reads hex, viem does not): no single
+// answer exists, so hanctl refuses it.
+{
+  const upper = single("bytes", "0X1234");
+  const v = views(upper.doc, upper.domainFields);
+  const digests = new Set(Object.values(libs).map((lib) => {
+    try {
+      return lib(upper.doc, v).digest;
+    } catch {
+      return "refused";
+    }
+  }));
+  check(digests.size > 1, `"0X bytes": every library gives one digest (test is not meaningful)`, [...digests]);
+  const [h] = hanctlBatch(["hash-typed", "--batch"], [upper.doc]);
+  check(!!h.error, `"0X bytes": the libraries disagree on its digest but hanctl accepted it`, h);
+}
 
 // High-s: same (r, n−s) with v flipped; ethers refuses it, so must hanctl.
 const N = ethers.getBigInt("0xFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFFEBAAEDCE6AF48A03BBFD25E8CD0364141");
@@ -232,6 +252,22 @@ highS.forEach(({ i, sig }, k) => {
   check(highRes[k].valid === false && /invalid_signature/.test(highRes[k].reason),
         `doc ${i}: hanctl accepted a high-s signature`, highRes[k]);
 });
+
+// A 0X-prefixed signature: eth-sig-util refuses it, so must hanctl.
+{
+  const { i, sig } = ethersSigs[0];
+  const upper = "0X" + sig.slice(2);
+  let utilRefuses = false;
+  try {
+    sigUtil.recoverTypedSignature({ data: views(docs[i].doc, docs[i].domainFields).full, signature: upper,
+                                    version: sigUtil.SignTypedDataVersion.V4 });
+  } catch {
+    utilRefuses = true;
+  }
+  check(utilRefuses, "eth-sig-util accepted a 0X-prefixed signature (test is not meaningful)", upper);
+  const [res] = hanctlBatch(["verify", "--batch"], [{ typedData: docs[i].doc, signature: upper }]);
+  check(res.valid === false && /invalid_signature/.test(res.reason), "hanctl accepted a 0X-prefixed signature", res);
+}
 
 // ---- 4. the normal (non-batch) subcommands on a sample ----
 

@@ -19,7 +19,8 @@ using ByteView = std::span<const std::uint8_t>;
 /// Lower-case hex with a `0x` prefix.
 std::string to_hex(ByteView bytes);
 
-/// Parses `0x`-prefixed hex (either case). Rejects a missing prefix, odd length and non-hex digits.
+/// Parses `0x`-prefixed hex (digits in either case; the prefix lower-case only, as viem and eth-sig-util
+/// require). Rejects a missing or `0X` prefix, odd length and non-hex digits (`invalid_hex`).
 Result<Bytes> from_hex(std::string_view hex);
 
 /// Like from_hex, and the decoded length must be exactly `size` bytes.
