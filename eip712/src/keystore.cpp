@@ -84,6 +84,7 @@ Result<WipedBytes> derive_key(const json& crypto, std::string_view password) {
 
 Bytes32 mac_of(const WipedBytes& dk, ByteView ciphertext) {
   Bytes buf;
+  buf.reserve(16 + ciphertext.size());  // one allocation: growing would free a copy of dk[16:32] unwiped
   append(buf, dk.sub(16, 16));
   append(buf, ciphertext);
   Bytes32 mac = keccak256(buf);
