@@ -24,12 +24,17 @@ Status check_quality(const QualityConfig& q) {
   if (q.lambda0 < 0 || q.lambda1 < 0 || q.lambda2 < 0 || !near_one(q.lambda0 + q.lambda1 + q.lambda2)) {
     return invalid_config("quality.lambda0", "lambda0 + lambda1 + lambda2 must be 1, each ≥ 0");
   }
-  if (!(q.novelty_alpha > 0)) return invalid_config("quality.novelty_alpha", "must be positive");
+  // Finite too (TOML has inf): alpha = inf gives N = NaN for an exact duplicate, gain = inf a NaN factor at
+  // diversity 0, and the registry refuses to store a non-finite Q, N or factor.
+  auto finite_at_least = [](double x, double lo) { return std::isfinite(x) && x >= lo; };
+  if (!finite_at_least(q.novelty_alpha, 0) || q.novelty_alpha == 0)
+    return invalid_config("quality.novelty_alpha", "must be positive and finite");
   for (const auto& [task, w] : q.task_weights) {
-    if (!(w >= 0)) return invalid_config("quality.task_weights." + task, "must be ≥ 0");
+    if (!finite_at_least(w, 0)) return invalid_config("quality.task_weights." + task, "must be finite, ≥ 0");
   }
-  if (!(q.default_task_weight >= 0)) return invalid_config("quality.default_task_weight", "must be ≥ 0");
-  if (!(q.diversity_gain >= 0)) return invalid_config("quality.diversity_gain", "must be ≥ 0");
+  if (!finite_at_least(q.default_task_weight, 0))
+    return invalid_config("quality.default_task_weight", "must be finite, ≥ 0");
+  if (!finite_at_least(q.diversity_gain, 0)) return invalid_config("quality.diversity_gain", "must be finite, ≥ 0");
   if (!(q.near_duplicate_below >= 0 && q.near_duplicate_below <= 1)) {
     return invalid_config("quality.near_duplicate_below", "must be in [0, 1]");
   }

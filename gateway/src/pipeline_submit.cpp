@@ -181,6 +181,11 @@ Result<std::vector<Signature>> sign_attestation(const Pipeline::Impl& p, const A
 Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, const Assessed& a, const json& body) {
   registry::Registry& reg = *p.deps.registry;
   const ByteView subject = a.episode_hash.view();
+  const registry::WeightFactors weight = weight_factors(a.request.task, a.request.diversity,
+                                                        validator::band_number(a.gate.band), p.deps.config.quality,
+                                                        p.deps.gate->config().bands);
+  // What the registry would refuse to store (a non-finite Q, N or factor: 400 naming it) is never signed.
+  if (auto s = registry::check_scores(a.quality, a.novelty, weight); !s) return s.error();
   auto earlier = reg.signing_reservation(registry::SigningKind::attestation, subject);
   if (!earlier) return earlier.error();
   const auto att = attestation_of(a, *earlier ? (*earlier)->timestamp : p.now());
@@ -200,8 +205,7 @@ Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, const Assessed& a, con
   r.quality = a.quality;
   r.novelty = a.novelty;
   r.near_duplicate = a.novelty && *a.novelty < p.deps.config.quality.near_duplicate_below;
-  r.weight = weight_factors(a.request.task, a.request.diversity, validator::band_number(a.gate.band), p.deps.config.quality,
-                            p.deps.gate->config().bands);
+  r.weight = weight;
   r.flags = a.flags;
   r.embedding = a.request.embedding;
   auto out = reg.accept_episode(r);

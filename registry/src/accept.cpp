@@ -1,5 +1,8 @@
 // Registry: SPEC §2 steps 8–10 in one transaction (capacity, attestation + signing record, log leaf,
 // eligibility), after re-checking the duplicate of step 4. Rejections leave only their record.
+#include <cmath>
+#include <utility>
+
 #include "codec.h"
 #include "credits_ledger.h"
 #include "eligibility.h"
@@ -17,6 +20,7 @@ namespace {
 
 Status check_request(const AcceptRequest& r) {
   const auto& a = r.attestation;
+  if (auto s = check_scores(r.quality, r.novelty, r.weight); !s) return s;
   if (r.signatures.empty()) return make_error("missing_signature", "an accepted episode needs its signature(s)", "signatures");
   if (a.band < 1 || a.band > 5) return make_error("invalid_band", "accepted episodes have band 1..5", "band");
   if (a.episode_hash.is_zero()) return make_error("invalid_episode_hash", "episode hash is zero", "episodeHash");
@@ -78,6 +82,20 @@ AcceptOutcome duplicate_outcome(sql::Db& db, StoredAttestation stored) {
 
 }  // namespace
 
+// NaN or ±inf would be stored as NULL into a REAL NOT NULL column on SQLite (db_constraint, after the oracle
+// signed) but kept as NaN by PostgreSQL: refused before anything is written, on both.
+Status check_scores(double quality, const std::optional<double>& novelty, const WeightFactors& weight) {
+  if (!std::isfinite(quality)) return make_error("invalid_quality", "quality must be a finite number", "quality");
+  if (novelty && !std::isfinite(*novelty))
+    return make_error("invalid_novelty", "novelty must be a finite number", "novelty");
+  for (const auto& [value, field] : {std::pair{weight.task_weight, "weight.task_weight"},
+                                     std::pair{weight.diversity_multiplier, "weight.diversity_multiplier"},
+                                     std::pair{weight.band_multiplier, "weight.band_multiplier"}})
+    if (!std::isfinite(value))
+      return make_error("invalid_weight_factor", "weight factors must be finite numbers", field);
+  return ok_status();
+}
+
 Result<AcceptOutcome> Registry::accept_episode(const AcceptRequest& r) {
   if (auto c = check_request(r); !c) return c.error();
   const auto& a = r.attestation;
@@ -112,6 +130,7 @@ Result<AcceptOutcome> Registry::accept_episode(const AcceptRequest& r) {
 Status Registry::record_rejection(const RejectRequest& r) {
   if (r.reasons.empty()) return make_error("missing_reasons", "a rejection records why", "reasons");
   if (r.validator_id.is_zero()) return make_error("invalid_validator_id", "a rejection names its validator", "validatorId");
+  if (auto s = check_scores(r.quality, r.novelty, {}); !s) return s;
   return impl_->write([&](sql::Db& db) -> Status {
     if (episodes::rejection_exists(db, r.episode_hash, r.validator_id)) return ok_status();
     const std::int64_t id = episodes::insert_episode(db, r.episode_hash, r.contributor, r.meta, r.metrics, r.quality,

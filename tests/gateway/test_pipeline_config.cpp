@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <limits>
+
 #include "han/gateway/config.h"
 #include "han/gateway/pipeline.h"
 #include "han/gateway/signer.h"
@@ -62,6 +65,28 @@ TEST(GatewayConfig, ErrorsNameTheKey) {
   EXPECT_EQ(refused("development = false\n"), "domain.verifying_contract");
   EXPECT_EQ(refused("development = false\n[domain]\nverifying_contract = \"0x00000000000000000000000000000000000000aa\"\n"),
             "loaded");
+}
+
+// Review defect: the quality checks took +inf (the TOML reader refuses it, a config built in code did not):
+// alpha = inf made N = NaN for an exact duplicate and diversity_gain = inf a NaN factor at diversity 0, which
+// the registry refuses to store, after signing. Pipeline::create runs this check.
+TEST(GatewayConfig, QualityFactorsMustBeFinite) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<std::pair<std::function<void(QualityConfig&)>, std::string>> cases = {
+      {[&](QualityConfig& q) { q.novelty_alpha = inf; }, "quality.novelty_alpha"},
+      {[&](QualityConfig& q) { q.diversity_gain = inf; }, "quality.diversity_gain"},
+      {[&](QualityConfig& q) { q.default_task_weight = inf; }, "quality.default_task_weight"},
+      {[&](QualityConfig& q) { q.task_weights["walk"] = inf; }, "quality.task_weights.walk"},
+  };
+  ASSERT_TRUE(check_gateway_config(test_config()).ok());
+  for (const auto& [spoil, field] : cases) {
+    GatewayConfig c = test_config();
+    spoil(c.quality);
+    const auto s = check_gateway_config(c);
+    ASSERT_FALSE(s.ok()) << field;
+    EXPECT_EQ(s.error().code, "config_invalid");
+    EXPECT_EQ(s.error().field, field);
+  }
 }
 
 TEST(GatewayConfig, QualityWeightsMustSumToOne) {

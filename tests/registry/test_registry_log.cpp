@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <limits>
+
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
 #include "han/registry/proof_document.h"
@@ -223,6 +226,49 @@ TEST_F(LogTest, RejectionLeavesOnlyItsRecord) {
   EXPECT_EQ(reg->accept_episode(bad).error().code, "invalid_band");
   auto late = make_request(10, oracle, cfg.domain, contributor, ~std::uint64_t{0});
   EXPECT_EQ(reg->accept_episode(late).error().code, "invalid_timestamp");
+}
+
+// Review defect: a NaN quality, weight factor or novelty failed accept_episode with db_constraint on SQLite (NaN
+// binds as NULL into REAL NOT NULL) after the oracle signed, while PostgreSQL stored NaN. Both now refuse it first.
+TEST_F(LogTest, NonFiniteScoresAreRefusedBeforeAnythingIsWritten) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    std::function<void(AcceptRequest&)> spoil;
+    std::string code, field;
+  };
+  const std::vector<Case> cases = {
+      {[&](AcceptRequest& r) { r.quality = nan; }, "invalid_quality", "quality"},
+      {[&](AcceptRequest& r) { r.quality = -inf; }, "invalid_quality", "quality"},
+      {[&](AcceptRequest& r) { r.novelty = nan; }, "invalid_novelty", "novelty"},
+      {[&](AcceptRequest& r) { r.weight.task_weight = nan; }, "invalid_weight_factor", "weight.task_weight"},
+      {[&](AcceptRequest& r) { r.weight.diversity_multiplier = inf; }, "invalid_weight_factor",
+       "weight.diversity_multiplier"},
+      {[&](AcceptRequest& r) { r.weight.band_multiplier = nan; }, "invalid_weight_factor", "weight.band_multiplier"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    AcceptRequest r = make_request(i, oracle, cfg.domain, contributor, kTge + 1000);
+    cases[i].spoil(r);
+    const auto out = reserve_and_accept(*reg, r);
+    ASSERT_FALSE(out.ok()) << cases[i].field;
+    EXPECT_EQ(out.error().code, cases[i].code) << cases[i].field;
+    EXPECT_EQ(out.error().field, cases[i].field);
+    EXPECT_FALSE(reg->find_attestation(r.attestation.episode_hash).value().has_value());
+  }
+  EXPECT_EQ(reg->log_size().value(), 0u);
+  RejectRequest rej;
+  rej.episode_hash = keccak256(std::string_view("bad"));
+  rej.contributor = contributor;
+  rej.validator_id = keccak256(std::string_view("validator"));
+  rej.reasons = {"fell"};
+  rej.recorded_at = kTge + 10;
+  rej.quality = nan;
+  EXPECT_EQ(reg->record_rejection(rej).error().code, "invalid_quality");
+  rej.quality = 0.5;
+  rej.novelty = inf;
+  EXPECT_EQ(reg->record_rejection(rej).error().code, "invalid_novelty");
+  rej.novelty = 0.25;
+  EXPECT_TRUE(reg->record_rejection(rej).ok());
+  EXPECT_EQ(accept(100).stored.log_index, 0u);  // a finite request after the refusals is the first leaf
 }
 
 TEST_F(LogTest, DomainIsPinned) {

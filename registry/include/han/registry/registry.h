@@ -32,6 +32,12 @@ struct InclusionProof {
   std::vector<Bytes32> proof;
 };
 
+/// Q, N and the Eq. 1 factors must be finite numbers (NaN would be NULL in SQLite's REAL NOT NULL and NaN in
+/// PostgreSQL): `invalid_quality` (field quality), `invalid_novelty` (novelty), `invalid_weight_factor`
+/// (weight.task_weight|diversity_multiplier|band_multiplier). accept_episode checks it; a caller about to
+/// sign checks it first, so that nothing is signed that cannot be stored.
+Status check_scores(double quality, const std::optional<double>& novelty, const WeightFactors& weight);
+
 class Registry {
  public:
   /// Opens (creating and migrating as needed) the database at `path`. The domain and the ledger config
@@ -56,7 +62,8 @@ class Registry {
   /// Re-checks the duplicate, then records capacity use, the attestation and its signing record, the log
   /// leaf, the eligibility record and the embedding in one transaction. A known episodeHash returns the
   /// stored attestation (duplicate = true) and records nothing. The digest must have been reserved
-  /// (reserve_signing) first: anything else is `not_reserved`.
+  /// (reserve_signing) first: anything else is `not_reserved`. Non-finite scores are refused before anything
+  /// is written (check_scores).
   Result<AcceptOutcome> accept_episode(const AcceptRequest& request);
   /// Records a rejection once per (episodeHash, validatorId); the same again is a no-op.
   Status record_rejection(const RejectRequest& request);
