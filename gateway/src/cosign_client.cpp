@@ -27,9 +27,17 @@ std::string refusal_of(const std::string& url, const chain::HttpResponse& res) {
   return text;
 }
 
-json entries_json(const std::vector<Bytes32>& entries) {
+// The leaf digests [start, end) as 0x-hex, read a bounded page at a time (the co-signer takes them in one
+// body: together with start they must reach the checkpoint's size).
+Result<json> entries_from(const registry::Registry& reg, std::uint64_t start, std::uint64_t end) {
   json out = json::array();
-  for (const auto& e : entries) out.push_back(e.hex());
+  while (start < end) {
+    auto page = reg.log_entries(start, std::min(end - start, registry::kMaxLogEntries));
+    if (!page) return page.error();
+    if (page->empty()) return make_error("entries_missing", "the log ends before the checkpoint's size", "entries");
+    for (const auto& e : *page) out.push_back(e.hex());
+    start += page->size();
+  }
   return out;
 }
 
@@ -128,10 +136,10 @@ std::variant<Signature, std::string> CosignClient::ask_checkpoint(const Peer& pe
   }
   std::variant<Signature, std::string> r = std::string();
   for (int attempt = 0; attempt < 2; ++attempt) {
-    auto entries = reg.log_entries(start, c.checkpoint.tree_size - start);
+    auto entries = entries_from(reg, start, c.checkpoint.tree_size);
     if (!entries) return peer.url + ": " + entries.error().detail;
     const json body = {{"checkpoint", typed_data}, {"digest", c.digest.hex()}, {"start", start},
-                       {"entries", entries_json(*entries)}};
+                       {"entries", std::move(*entries)}};
     json refused;
     r = ask(peer, "/v1/cosign/checkpoint", body, c.digest, &refused);
     if (std::holds_alternative<Signature>(r)) {

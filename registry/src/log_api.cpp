@@ -46,6 +46,10 @@ Result<std::vector<Bytes32>> Registry::consistency_proof(std::uint64_t from, std
 }
 
 Result<std::vector<Bytes32>> Registry::log_entries(std::uint64_t start, std::uint64_t count) const {
+  // Bound as signed 64-bit: a count past 2^63 would read as LIMIT -1 (no limit), a start past it as negative.
+  if (count > kMaxLogEntries)
+    return make_error("invalid_count", "at most " + std::to_string(kMaxLogEntries) + " entries per call", "count");
+  if (start > std::uint64_t{1} << 62) return std::vector<Bytes32>{};  // no log is that long
   return impl_->read([&](sql::Db& db) -> Result<std::vector<Bytes32>> {
     std::vector<Bytes32> out;
     auto& st = db.q("SELECT digest FROM log_leaves WHERE idx >= ?1 ORDER BY idx LIMIT ?2", start, count);

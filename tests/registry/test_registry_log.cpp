@@ -62,6 +62,20 @@ TEST_F(LogTest, RootsAndProofsAtPastSizesMatchReference) {
   EXPECT_EQ(reg->log_entries(68, 10).value().size(), 2u);
 }
 
+// Review defect: count was bound as a signed 64-bit LIMIT, so a count past 2^63 read as LIMIT -1 (the whole log).
+TEST_F(LogTest, LogEntriesRefusesAnUnboundedCount) {
+  for (std::uint64_t i = 0; i < 3; ++i) accept(i);
+  for (std::uint64_t count : {~std::uint64_t{0}, (std::uint64_t{1} << 63) + 1, kMaxLogEntries + 1}) {
+    const auto r = reg->log_entries(0, count);
+    ASSERT_FALSE(r.ok()) << count;
+    EXPECT_EQ(r.error().code, "invalid_count");
+    EXPECT_EQ(r.error().field, "count");
+  }
+  EXPECT_EQ(reg->log_entries(0, kMaxLogEntries).value().size(), 3u);
+  EXPECT_EQ(reg->log_entries(1, 1).value().size(), 1u);
+  EXPECT_TRUE(reg->log_entries((std::uint64_t{1} << 63) + 1, 10).value().empty());  // not read as a negative start
+}
+
 TEST_F(LogTest, DuplicateReturnsStoredAttestationAndRecordsNothing) {
   const auto first = accept(1);
   // Same episodeHash again, signed at another time: its digest cannot be reserved (one digest per

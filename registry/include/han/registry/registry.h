@@ -38,6 +38,9 @@ struct InclusionProof {
 /// sign checks it first, so that nothing is signed that cannot be stored.
 Status check_scores(double quality, const std::optional<double>& novelty, const WeightFactors& weight);
 
+/// The most entries one log_entries call returns (2 MiB of digests).
+inline constexpr std::uint64_t kMaxLogEntries = 65536;
+
 class Registry {
  public:
   /// Opens (creating and migrating as needed) the database at `path`. The domain and the ledger config
@@ -92,7 +95,8 @@ class Registry {
   Result<Bytes32> log_root(std::optional<std::uint64_t> size = std::nullopt) const;
   Result<InclusionProof> inclusion_proof(std::uint64_t index, std::optional<std::uint64_t> size = std::nullopt) const;
   Result<std::vector<Bytes32>> consistency_proof(std::uint64_t from, std::uint64_t to) const;
-  /// Leaf data (attestation digests) in [start, start + count).
+  /// Leaf data (attestation digests) in [start, start + count), fewer past the end. At most kMaxLogEntries
+  /// per call (`invalid_count`, field count, beyond it: page through a larger range).
   Result<std::vector<Bytes32>> log_entries(std::uint64_t start, std::uint64_t count) const;
 
   /// Signs and stores a LogCheckpoint of the current tree: reserves its digest first (own transaction),
