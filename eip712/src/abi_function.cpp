@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <optional>
 
 #include "han/eip712/abi.h"
 #include "han/eip712/hash.h"
@@ -10,6 +11,16 @@ std::string join_canonical(const std::vector<AbiType>& types) {
   std::string s;
   for (std::size_t i = 0; i < types.size(); ++i) s += (i ? "," : "") + types[i].canonical();
   return s;
+}
+
+// entry[key] when it is absent or of the JSON type `is` accepts, else nullopt (the caller's invalid_abi_type):
+// nlohmann's value() would throw type_error on {"indexed": 1}.
+template <typename T>
+std::optional<T> field_or(const nlohmann::json& entry, const char* key, T fallback,
+                          bool (nlohmann::json::*is)() const) {
+  if (!entry.contains(key)) return fallback;
+  if (!(entry[key].*is)()) return std::nullopt;
+  return entry[key].get<T>();
 }
 
 Result<std::vector<AbiType>> params_from_json(const nlohmann::json& entry, const char* key) {
@@ -47,8 +58,9 @@ Result<Function> Function::parse_signature(std::string_view signature) {
 }
 
 Result<Function> Function::from_json(const nlohmann::json& entry) {
-  if (!entry.is_object() || entry.value("type", "function") != "function" || !entry.contains("name") ||
-      !entry["name"].is_string())
+  if (!entry.is_object() ||
+      field_or<std::string>(entry, "type", "function", &nlohmann::json::is_string) != "function" ||
+      !entry.contains("name") || !entry["name"].is_string())
     return make_error("invalid_abi_type", "not a function ABI entry");
   auto inputs = params_from_json(entry, "inputs");
   auto outputs = params_from_json(entry, "outputs");
@@ -79,15 +91,21 @@ Result<std::vector<AbiValue>> Function::decode_call(ByteView calldata) const {
 Result<std::vector<AbiValue>> Function::decode_output(ByteView data) const { return decode(outputs, data); }
 
 Result<Event> Event::from_json(const nlohmann::json& entry) {
-  if (!entry.is_object() || entry.value("type", "") != "event" || !entry.contains("name") || !entry["name"].is_string())
+  if (!entry.is_object() || field_or<std::string>(entry, "type", "", &nlohmann::json::is_string) != "event" ||
+      !entry.contains("name") || !entry["name"].is_string())
     return make_error("invalid_abi_type", "not an event ABI entry");
-  Event ev{entry["name"].get<std::string>(), {}, entry.value("anonymous", false)};
-  if (entry.contains("inputs")) {
-    for (const auto& p : entry["inputs"]) {
-      auto t = AbiType::from_json(p);
-      if (!t) return t.error();
-      ev.params.push_back({std::move(*t), p.value("indexed", false), p.value("name", "")});
-    }
+  const auto anonymous = field_or(entry, "anonymous", false, &nlohmann::json::is_boolean);
+  if (!anonymous) return make_error("invalid_abi_type", "event `anonymous` must be true or false");
+  auto types = params_from_json(entry, "inputs");
+  if (!types) return types.error();
+  Event ev{entry["name"].get<std::string>(), {}, *anonymous};
+  for (std::size_t i = 0; i < types->size(); ++i) {
+    const nlohmann::json& p = entry["inputs"][i];
+    const auto indexed = field_or(p, "indexed", false, &nlohmann::json::is_boolean);
+    const auto name = field_or<std::string>(p, "name", "", &nlohmann::json::is_string);
+    if (!indexed || !name)
+      return make_error("invalid_abi_type", "event input `indexed` must be a bool, `name` a string");
+    ev.params.push_back({std::move((*types)[i]), *indexed, *name});
   }
   return ev;
 }

@@ -156,7 +156,9 @@ Result<AbiType> AbiType::from_json(const nlohmann::json& param) {
     auto member = from_json(c);
     if (!member) return member;
     text += (members.empty() ? "" : ",") + member->canonical();
-    names.push_back(c.value("name", ""));
+    if (c.contains("name") && !c["name"].is_string())
+      return make_error("invalid_abi_type", "tuple component `name` must be a string");
+    names.push_back(c.contains("name") ? c["name"].get<std::string>() : std::string());
     members.push_back(std::move(*member));
   }
   auto parsed = parse(text + ")" + type.substr(5));  // validates the array suffixes after `tuple`

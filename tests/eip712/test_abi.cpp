@@ -173,6 +173,35 @@ TEST(Abi, JsonAbiAndCallData) {
   EXPECT_TRUE(*fn->decode_output(yes) == std::vector<AbiValue>{AbiValue::boolean(true)});
 }
 
+// Review defect: a field of the wrong JSON type threw nlohmann's type_error out of from_json (value() on
+// {"indexed": 1}, inputs iterated whatever they were) instead of returning invalid_abi_type.
+TEST(Abi, FromJsonRefusesWrongFieldTypes) {
+  for (const char* text : {
+           R"({"type":"event","name":"E","inputs":[{"type":"uint256","indexed":1}]})",
+           R"({"type":"event","name":"E","inputs":[{"type":"uint256","name":7}]})",
+           R"({"type":"event","name":"E","anonymous":"no","inputs":[]})",
+           R"({"type":"event","name":"E","inputs":{"a":{"type":"uint256"}}})",
+           R"({"type":7,"name":"E","inputs":[]})",
+       }) {
+    Result<Event> r = make_error("not_run", "");
+    EXPECT_NO_THROW(r = Event::from_json(nlohmann::json::parse(text))) << text;
+    ASSERT_FALSE(r.ok()) << text;
+    EXPECT_EQ(r.error().code, "invalid_abi_type") << text;
+  }
+  for (const char* text : {
+           R"({"type":7,"name":"f","inputs":[]})",
+           R"({"name":"f","inputs":[{"type":"tuple","components":[{"type":"uint8","name":1}]}]})",
+       }) {
+    Result<Function> r = make_error("not_run", "");
+    EXPECT_NO_THROW(r = Function::from_json(nlohmann::json::parse(text))) << text;
+    ASSERT_FALSE(r.ok()) << text;
+    EXPECT_EQ(r.error().code, "invalid_abi_type") << text;
+  }
+  EXPECT_TRUE(Event::from_json(nlohmann::json::parse(
+                                   R"({"type":"event","name":"E","inputs":[{"type":"uint256","indexed":true}]})"))
+                  .ok());
+}
+
 TEST(Abi, EventTopicsAndLogDecoding) {
   // Log produced by ethers' Interface.encodeEventLog for the same event.
   auto ev = Event::from_json(nlohmann::json::parse(R"({"type":"event","name":"Anchored","anonymous":false,
