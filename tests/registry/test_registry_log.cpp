@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 
 #include "han/registry/integrity.h"
 #include "han/registry/merkle.h"
+#include "han/registry/proof_document.h"
 #include "db_backend.h"
 
 using namespace han;
@@ -59,6 +61,20 @@ TEST_F(LogTest, RootsAndProofsAtPastSizesMatchReference) {
   EXPECT_EQ(reg->inclusion_proof(70).error().code, "index_out_of_range");
   EXPECT_EQ(reg->consistency_proof(0, 5).error().code, "invalid_sizes");
   EXPECT_EQ(reg->log_entries(68, 10).value().size(), 2u);
+}
+
+// Review defect: count was bound as a signed 64-bit LIMIT, so a count past 2^63 read as LIMIT -1 (the whole log).
+TEST_F(LogTest, LogEntriesRefusesAnUnboundedCount) {
+  for (std::uint64_t i = 0; i < 3; ++i) accept(i);
+  for (std::uint64_t count : {~std::uint64_t{0}, (std::uint64_t{1} << 63) + 1, kMaxLogEntries + 1}) {
+    const auto r = reg->log_entries(0, count);
+    ASSERT_FALSE(r.ok()) << count;
+    EXPECT_EQ(r.error().code, "invalid_count");
+    EXPECT_EQ(r.error().field, "count");
+  }
+  EXPECT_EQ(reg->log_entries(0, kMaxLogEntries).value().size(), 3u);
+  EXPECT_EQ(reg->log_entries(1, 1).value().size(), 1u);
+  EXPECT_TRUE(reg->log_entries((std::uint64_t{1} << 63) + 1, 10).value().empty());  // not read as a negative start
 }
 
 TEST_F(LogTest, DuplicateReturnsStoredAttestationAndRecordsNothing) {
@@ -181,6 +197,42 @@ TEST_F(LogTest, CheckpointsOncePerSize) {
   EXPECT_TRUE(report.ok()) << report.failures.front();
 }
 
+// Review defect: the checkpoint verifier took the domain out of the document, so a LogCheckpoint the same oracle
+// key signed for another deployment (another chainId, verifyingContract, name or version) became a trusted root.
+TEST_F(LogTest, CheckpointDocumentIsTrustedOnlyUnderTheLogsDomain) {
+  accept(0);
+  const auto cp = reg->make_checkpoint(kTge + 2000, signer()).value().checkpoint;
+  auto document = [&](const eip712::Domain& d) {
+    return nlohmann::json{{"typedData", eip712::to_typed_data(cp, d)},
+                          {"signature", sign_digest(oracle, eip712::digest(cp, d)).hex()}}
+        .dump();
+  };
+  const OracleSet one{{oracle.address()}, 1};
+  std::vector<std::pair<eip712::Domain, std::string>> others(4, {cfg.domain, ""});
+  others[0].first.chain_id = 31337;
+  others[0].second = "typedData.domain.chainId";
+  others[1].first.verifying_contract = Address::parse("0x000000000000000000000000000000000000dEaD").value();
+  others[1].second = "typedData.domain.verifyingContract";
+  others[2].first.name = "Some Testnet Deployment";
+  others[2].second = "typedData.domain.name";
+  others[3].first.version = "9";
+  others[3].second = "typedData.domain.version";
+  for (const auto& [domain, field] : others) {
+    const std::string text = document(domain);
+    for (const auto& r : {verify_checkpoint_document(text, oracle.address(), cfg.domain),
+                          verify_checkpoint_document(text, one, cfg.domain)}) {
+      ASSERT_FALSE(r.ok()) << field;
+      EXPECT_EQ(r.error().code, "domain_mismatch") << field;
+      EXPECT_EQ(r.error().field, field);
+    }
+  }
+  const auto good = verify_checkpoint_document(document(cfg.domain), oracle.address(), cfg.domain);
+  ASSERT_TRUE(good.ok()) << good.error().code;
+  EXPECT_EQ(good->tree_size, 1u);
+  EXPECT_EQ(good->root, cp.root_hash);
+  EXPECT_TRUE(verify_checkpoint_document(document(cfg.domain), one, cfg.domain).ok());
+}
+
 TEST_F(LogTest, RejectionLeavesOnlyItsRecord) {
   RejectRequest r;
   r.episode_hash = keccak256(std::string_view("bad"));
@@ -202,6 +254,49 @@ TEST_F(LogTest, RejectionLeavesOnlyItsRecord) {
   EXPECT_EQ(reg->accept_episode(bad).error().code, "invalid_band");
   auto late = make_request(10, oracle, cfg.domain, contributor, ~std::uint64_t{0});
   EXPECT_EQ(reg->accept_episode(late).error().code, "invalid_timestamp");
+}
+
+// Review defect: a NaN quality, weight factor or novelty failed accept_episode with db_constraint on SQLite (NaN
+// binds as NULL into REAL NOT NULL) after the oracle signed, while PostgreSQL stored NaN. Both now refuse it first.
+TEST_F(LogTest, NonFiniteScoresAreRefusedBeforeAnythingIsWritten) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    std::function<void(AcceptRequest&)> spoil;
+    std::string code, field;
+  };
+  const std::vector<Case> cases = {
+      {[&](AcceptRequest& r) { r.quality = nan; }, "invalid_quality", "quality"},
+      {[&](AcceptRequest& r) { r.quality = -inf; }, "invalid_quality", "quality"},
+      {[&](AcceptRequest& r) { r.novelty = nan; }, "invalid_novelty", "novelty"},
+      {[&](AcceptRequest& r) { r.weight.task_weight = nan; }, "invalid_weight_factor", "weight.task_weight"},
+      {[&](AcceptRequest& r) { r.weight.diversity_multiplier = inf; }, "invalid_weight_factor",
+       "weight.diversity_multiplier"},
+      {[&](AcceptRequest& r) { r.weight.band_multiplier = nan; }, "invalid_weight_factor", "weight.band_multiplier"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    AcceptRequest r = make_request(i, oracle, cfg.domain, contributor, kTge + 1000);
+    cases[i].spoil(r);
+    const auto out = reserve_and_accept(*reg, r);
+    ASSERT_FALSE(out.ok()) << cases[i].field;
+    EXPECT_EQ(out.error().code, cases[i].code) << cases[i].field;
+    EXPECT_EQ(out.error().field, cases[i].field);
+    EXPECT_FALSE(reg->find_attestation(r.attestation.episode_hash).value().has_value());
+  }
+  EXPECT_EQ(reg->log_size().value(), 0u);
+  RejectRequest rej;
+  rej.episode_hash = keccak256(std::string_view("bad"));
+  rej.contributor = contributor;
+  rej.validator_id = keccak256(std::string_view("validator"));
+  rej.reasons = {"fell"};
+  rej.recorded_at = kTge + 10;
+  rej.quality = nan;
+  EXPECT_EQ(reg->record_rejection(rej).error().code, "invalid_quality");
+  rej.quality = 0.5;
+  rej.novelty = inf;
+  EXPECT_EQ(reg->record_rejection(rej).error().code, "invalid_novelty");
+  rej.novelty = 0.25;
+  EXPECT_TRUE(reg->record_rejection(rej).ok());
+  EXPECT_EQ(accept(100).stored.log_index, 0u);  // a finite request after the refusals is the first leaf
 }
 
 TEST_F(LogTest, DomainIsPinned) {

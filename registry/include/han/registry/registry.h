@@ -32,6 +32,15 @@ struct InclusionProof {
   std::vector<Bytes32> proof;
 };
 
+/// Q, N and the Eq. 1 factors must be finite numbers (NaN would be NULL in SQLite's REAL NOT NULL and NaN in
+/// PostgreSQL): `invalid_quality` (field quality), `invalid_novelty` (novelty), `invalid_weight_factor`
+/// (weight.task_weight|diversity_multiplier|band_multiplier). accept_episode checks it; a caller about to
+/// sign checks it first, so that nothing is signed that cannot be stored.
+Status check_scores(double quality, const std::optional<double>& novelty, const WeightFactors& weight);
+
+/// The most entries one log_entries call returns (2 MiB of digests).
+inline constexpr std::uint64_t kMaxLogEntries = 65536;
+
 class Registry {
  public:
   /// Opens (creating and migrating as needed) the database at `path`. The domain and the ledger config
@@ -56,7 +65,8 @@ class Registry {
   /// Re-checks the duplicate, then records capacity use, the attestation and its signing record, the log
   /// leaf, the eligibility record and the embedding in one transaction. A known episodeHash returns the
   /// stored attestation (duplicate = true) and records nothing. The digest must have been reserved
-  /// (reserve_signing) first: anything else is `not_reserved`.
+  /// (reserve_signing) first: anything else is `not_reserved`. Non-finite scores are refused before anything
+  /// is written (check_scores).
   Result<AcceptOutcome> accept_episode(const AcceptRequest& request);
   /// Records a rejection once per (episodeHash, validatorId); the same again is a no-op.
   Status record_rejection(const RejectRequest& request);
@@ -85,7 +95,8 @@ class Registry {
   Result<Bytes32> log_root(std::optional<std::uint64_t> size = std::nullopt) const;
   Result<InclusionProof> inclusion_proof(std::uint64_t index, std::optional<std::uint64_t> size = std::nullopt) const;
   Result<std::vector<Bytes32>> consistency_proof(std::uint64_t from, std::uint64_t to) const;
-  /// Leaf data (attestation digests) in [start, start + count).
+  /// Leaf data (attestation digests) in [start, start + count), fewer past the end. At most kMaxLogEntries
+  /// per call (`invalid_count`, field count, beyond it: page through a larger range).
   Result<std::vector<Bytes32>> log_entries(std::uint64_t start, std::uint64_t count) const;
 
   /// Signs and stores a LogCheckpoint of the current tree: reserves its digest first (own transaction),
