@@ -345,7 +345,12 @@ paths:
       security: [{apiKey: []}]
       description: |
         Internal, between oracle nodes (docs/chain.md "Quorum"); role ingest (the co-signer's key, held by its leader
-        in `quorum.cosigners[].key_file`). The co-signer re-parses and re-hashes `episode`, re-runs its own gate,
+        in `quorum.cosigners[].key_file`). The co-signer re-parses and re-hashes `episode`, checks its provenance
+        as the leader does (SPEC §2 step 3, with its own clock: the submissionSignature must recover to a device that
+        `deviceBinding` — the contributor-signed binding from the leader's registry — or its own registry binds to
+        exactly `episode.contributor`; 401 invalid_submission_signature / invalid_binding_signature, 403
+        device_not_bound, device_contributor_mismatch, captured_in_future, capture_too_old, nothing recorded),
+        records that binding once it signs, re-runs its own gate,
         recomputes Q (taking only `novelty` from the leader), rebuilds the MotionAttestation with the leader's
         timestamp and signs only when its digest equals `digest`; its own signing record never holds two digests
         for one episodeHash. Runs on the validator pool.
@@ -355,9 +360,16 @@ paths:
           application/json:
             schema:
               type: object
-              required: [episode, attestation, digest]
+              required: [episode, deviceBinding, attestation, digest]
               properties:
                 episode: {$ref: "#/components/schemas/EpisodeRequest"}
+                deviceBinding:
+                  type: object
+                  description: "the episode's device binding as POST /v1/devices takes it: a DeviceBinding and the contributor's signature"
+                  required: [typedData, signature]
+                  properties:
+                    typedData: {$ref: "#/components/schemas/TypedData"}
+                    signature: {type: string}
                 attestation: {$ref: "#/components/schemas/TypedData"}
                 digest: {$ref: "#/components/schemas/Bytes32"}
                 novelty: {type: number, nullable: true, minimum: 0, maximum: 1}
@@ -365,8 +377,9 @@ paths:
         "200": {description: signed, content: {application/json: {schema: {$ref: "#/components/schemas/Cosignature"}}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "403": {$ref: "#/components/responses/Error"}
         "409":
-          description: "attestation_differs (with differences and this node's validatorId), signing_conflict, timestamp_skew"
+          description: "attestation_differs (with differences and this node's validatorId), signing_conflict, timestamp_skew, device_already_bound"
           content: {application/json: {schema: {$ref: "#/components/schemas/CosignRefusal"}}}
         "503": {$ref: "#/components/responses/Overload"}
   /v1/cosign/checkpoint:

@@ -107,9 +107,10 @@ Collected CosignClient::gather(const Bytes32& digest,
   return out;
 }
 
-Collected CosignClient::attestation(const json& request, const json& typed_data, const Bytes32& digest,
-                                    std::optional<double> novelty) const {
+Collected CosignClient::attestation(const json& request, const json& device_binding, const json& typed_data,
+                                    const Bytes32& digest, std::optional<double> novelty) const {
   const json body = {{"episode", request},
+                     {"deviceBinding", device_binding},
                      {"attestation", typed_data},
                      {"digest", digest.hex()},
                      {"novelty", novelty ? json(*novelty) : json(nullptr)}};

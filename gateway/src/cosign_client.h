@@ -39,9 +39,10 @@ class CosignClient {
 
   const registry::OracleSet& oracles() const { return set_; }
 
-  /// Asks for co-signatures of an attestation (`typed_data`, `digest`) of the episode `request`.
-  Collected attestation(const nlohmann::json& request, const nlohmann::json& typed_data, const Bytes32& digest,
-                        std::optional<double> novelty) const;
+  /// Asks for co-signatures of an attestation (`typed_data`, `digest`) of the episode `request`, whose
+  /// device `device_binding` ({typedData, signature}, contributor-signed) binds.
+  Collected attestation(const nlohmann::json& request, const nlohmann::json& device_binding,
+                        const nlohmann::json& typed_data, const Bytes32& digest, std::optional<double> novelty) const;
   /// Asks for co-signatures of a reserved checkpoint; the entries come from `reg`.
   Collected checkpoint(const registry::StoredCheckpoint& c, const eip712::Domain& domain,
                        const registry::Registry& reg) const;

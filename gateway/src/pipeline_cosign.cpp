@@ -9,6 +9,7 @@
 #include "han/gateway/signer.h"
 #include "pipeline_impl.h"
 #include "pipeline_steps.h"
+#include "provenance.h"
 
 namespace han::gateway {
 
@@ -104,6 +105,40 @@ Result<eip712::MotionAttestation> proposed_attestation(const Pipeline::Impl& p, 
   return att;
 }
 
+// The leader's `deviceBinding` {typedData, signature} (POST /v1/devices' document, from the leader's
+// registry): a co-signer trusts it only because the contributor signed it.
+Result<registry::Registry::StoredBinding> forwarded_binding(const Pipeline::Impl& p, const json& body) {
+  if (!body.contains("deviceBinding") || !body["deviceBinding"].is_object())
+    return make_error("missing_field", "deviceBinding {typedData, signature} is required", "deviceBinding");
+  const json& doc = body["deviceBinding"];
+  if (!doc.contains("typedData") || !doc["typedData"].is_object())
+    return make_error("missing_field", "deviceBinding.typedData (a DeviceBinding document) is required",
+                      "deviceBinding.typedData");
+  auto binding = eip712::device_binding_from_typed_data(doc["typedData"], p.domain());
+  if (!binding) return make_error(binding.error().code, binding.error().detail, "deviceBinding.typedData." + binding.error().field);
+  auto sig = Signature::from_hex(doc.contains("signature") && doc["signature"].is_string() ? doc["signature"].get<std::string>() : "");
+  if (!sig) return make_error("invalid_signature", "deviceBinding.signature: " + sig.error().detail, "deviceBinding.signature");
+  auto signer = recover_signer(eip712::digest(*binding, p.domain()), *sig);
+  if (!signer || *signer != binding->contributor)
+    return make_error("invalid_binding_signature", "the device binding is not signed by its contributor",
+                      "deviceBinding.signature");
+  return registry::Registry::StoredBinding{*binding, *sig};
+}
+
+// Step 3 as the leader runs it, against this node's registry and clock; a device it holds no binding of
+// is looked up in the forwarded one (`new_binding`: to record once the episode is signed).
+Result<Address> cosigner_provenance(const Pipeline::Impl& p, const Assessed& a,
+                                    const registry::Registry::StoredBinding& forwarded, bool& new_binding) {
+  const registry::Registry& reg = *p.deps.registry;
+  const BoundTo bound_to = [&](const Address& device) -> Result<std::optional<Address>> {
+    auto own = reg.device_contributor(device);
+    if (!own || *own || device != forwarded.binding.device) return own;
+    new_binding = true;
+    return std::optional<Address>(forwarded.binding.contributor);
+  };
+  return check_provenance(a.request, a.episode_hash, p.domain(), bound_to, p.deps.config.episodes, p.now());
+}
+
 }  // namespace
 
 Answer Pipeline::cosign_attestation(const nlohmann::json& body) const {
@@ -120,6 +155,12 @@ Answer Pipeline::cosign_attestation(const nlohmann::json& body) const {
     return refuse(400, "missing_field", "episode (the leader's request) is required", "episode");
   auto a = parse_and_hash(p, body["episode"]);
   if (!a) return answer_error(Error{a.error().code, a.error().detail, "episode." + a.error().field});
+  auto binding = forwarded_binding(p, body);
+  if (!binding) return answer_error(binding.error());
+  bool new_binding = false;
+  auto device = cosigner_provenance(p, *a, *binding, new_binding);
+  if (!device) return answer_error(Error{device.error().code, device.error().detail, "episode." + device.error().field});
+  a->device = *device;
   EpisodeLocks::Guard guard(p.locks, a->episode_hash);
   if (auto done = already_signed(p, a->episode_hash, *digest)) return *done;
   if (auto s = check_skew(p, proposed->timestamp); !s) return answer_error(s.error());
@@ -136,6 +177,10 @@ Answer Pipeline::cosign_attestation(const nlohmann::json& body) const {
     refused.body["differences"] = diff;
     refused.body["validatorId"] = a->gate.validator_id.hex();
     return refused;
+  }
+  if (new_binding) {
+    // One device, one contributor on this node too (a concurrent episode may have recorded it: no-op).
+    if (auto s = p.deps.registry->bind_device(binding->binding, binding->signature); !s) return answer_error(s.error());
   }
   return reserve_and_sign(p, registry::SigningKind::attestation, a->episode_hash.view(), *digest, ours.timestamp);
 }

@@ -167,15 +167,21 @@ Answer reject(const Pipeline::Impl& p, const Assessed& a) {
 // Steps 8–10: reserve the digest (reusing an earlier reservation's timestamp), sign only what the record
 // allows, then accept in one transaction.
 // The oracle signature(s) of a reserved attestation digest: this key alone, or m of the oracle set when
-// this node leads a quorum (the co-signers re-derive it from `body`; fewer than m: quorum_not_met, nothing
-// signed here).
+// this node leads a quorum (the co-signers re-derive it from `body` and the device's binding; fewer than m:
+// quorum_not_met, nothing signed here).
 Result<std::vector<Signature>> sign_attestation(const Pipeline::Impl& p, const Assessed& a,
                                                 const eip712::MotionAttestation& att, const Bytes32& digest,
                                                 const json& body) {
   if (!p.quorum.cosigners) return p.deps.signer->sign(digest);
+  // The co-signers check the device's signature themselves, against this contributor-signed binding.
+  auto bound = p.deps.registry->device_binding(a.device);
+  if (!bound) return bound.error();
+  if (!*bound) return make_error("device_not_bound", "the signing device is no longer bound", "submissionSignature");
+  const json binding = {{"typedData", eip712::to_typed_data((*bound)->binding, p.domain())},
+                        {"signature", (*bound)->signature.hex()}};
   const auto& c = *p.quorum.cosigners;
-  return c.complete(c.attestation(body, eip712::to_typed_data(att, p.domain()), digest, a.novelty), *p.deps.signer,
-                    digest);
+  return c.complete(c.attestation(body, binding, eip712::to_typed_data(att, p.domain()), digest, a.novelty),
+                    *p.deps.signer, digest);
 }
 
 Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, const Assessed& a, const json& body) {

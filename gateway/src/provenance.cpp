@@ -21,15 +21,15 @@ Status check_window(std::uint64_t captured_at, const EpisodeLimits& limits, std:
 
 }  // namespace
 
-Result<Address> check_provenance(const EpisodeRequest& r, const Bytes32& episode_hash, const registry::Registry& reg,
-                                 const EpisodeLimits& limits, std::uint64_t now) {
+Result<Address> check_provenance(const EpisodeRequest& r, const Bytes32& episode_hash, const eip712::Domain& domain,
+                                 const BoundTo& bound_to, const EpisodeLimits& limits, std::uint64_t now) {
   const eip712::EpisodeSubmission s{episode_hash, r.contributor, eip712::task_id(r.task), r.captured_at};
-  auto device = recover_signer(eip712::digest(s, reg.config().domain), r.submission_signature);
+  auto device = recover_signer(eip712::digest(s, domain), r.submission_signature);
   if (!device) {
     return make_error("invalid_submission_signature", "submissionSignature: " + device.error().detail,
                       "submissionSignature");
   }
-  auto bound = reg.device_contributor(*device);
+  auto bound = bound_to(*device);
   if (!bound) return bound.error();
   if (!*bound) {
     return make_error("device_not_bound",
@@ -43,6 +43,12 @@ Result<Address> check_provenance(const EpisodeRequest& r, const Bytes32& episode
   }
   if (auto w = check_window(r.captured_at, limits, now); !w) return w.error();
   return *device;
+}
+
+Result<Address> check_provenance(const EpisodeRequest& r, const Bytes32& episode_hash, const registry::Registry& reg,
+                                 const EpisodeLimits& limits, std::uint64_t now) {
+  return check_provenance(r, episode_hash, reg.config().domain,
+                          [&reg](const Address& device) { return reg.device_contributor(device); }, limits, now);
 }
 
 }  // namespace han::gateway

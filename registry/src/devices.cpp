@@ -1,4 +1,6 @@
 // Registry: device bindings (one device, one contributor; the contributor signs the DeviceBinding).
+#include <algorithm>
+
 #include "registry_impl.h"
 
 namespace han::registry {
@@ -33,6 +35,18 @@ Result<std::optional<Address>> Registry::device_contributor(const Address& devic
     auto& st = db.q("SELECT contributor FROM devices WHERE device = ?1", device);
     if (!st.step()) return std::optional<Address>();
     return std::optional<Address>(st.addr(0));
+  });
+}
+
+Result<std::optional<Registry::StoredBinding>> Registry::device_binding(const Address& device) const {
+  return impl_->read([&](sql::Db& db) -> Result<std::optional<StoredBinding>> {
+    auto& st = db.q("SELECT contributor, bound_at, signature FROM devices WHERE device = ?1", device);
+    if (!st.step()) return std::optional<StoredBinding>();
+    StoredBinding out{{device, st.addr(0), st.u64(1)}, {}};
+    const Bytes sig = st.blob(2);
+    if (sig.size() != out.signature.bytes.size()) return make_error("db_corrupt", "a device binding's signature is not 65 bytes", "devices");
+    std::copy(sig.begin(), sig.end(), out.signature.bytes.begin());
+    return std::optional<StoredBinding>(out);
   });
 }
 

@@ -39,6 +39,7 @@ struct Cluster {
   eip712::Domain domain;
   PrivateKey contributor = PrivateKey::generate(), device = PrivateKey::generate();
   std::string alt_gate;  // gate.json with another assist budget
+  json binding;          // the device's binding as POST /v1/devices took it (the leader forwards it)
 };
 Cluster* k = nullptr;
 
@@ -144,10 +145,9 @@ class Quorum : public ChainE2E {
 
 TEST_F(Quorum, ThreeNodesSignEveryAttestationAndEachVerifierAcceptsIt) {
   const eip712::DeviceBinding binding{k->device.address(), k->contributor.address(), now()};
-  const auto bound = call(*k->leader, "POST", "/v1/devices",
-                          {{"typedData", eip712::to_typed_data(binding, k->domain)},
-                           {"signature", sign_digest(k->contributor, eip712::digest(binding, k->domain)).hex()}},
-                          k->leader_ingest);
+  k->binding = {{"typedData", eip712::to_typed_data(binding, k->domain)},
+                {"signature", sign_digest(k->contributor, eip712::digest(binding, k->domain)).hex()}};
+  const auto bound = call(*k->leader, "POST", "/v1/devices", k->binding, k->leader_ingest);
   ASSERT_EQ(bound.status, 201) << bound.body;
   const json served = accepted(60, {0, 1, 2});
   ASSERT_TRUE(served.contains("typedData"));
@@ -184,8 +184,8 @@ TEST_F(Quorum, CosignerWithAnotherBudgetRefusesNamingTheValidatorId) {
   ASSERT_EQ(r.status, 201) << r.body;
   EXPECT_EQ(signatures_of(r.json()).size(), 2u) << "co-signer 2 must not have signed";
   // The leader's proposal, sent to co-signer 2 directly: refused, the validatorId named with both values.
-  const json proposal = {{"episode", request}, {"attestation", r.json()["typedData"]}, {"digest", r.json()["digest"]},
-                         {"novelty", nullptr}};
+  const json proposal = {{"episode", request}, {"deviceBinding", k->binding}, {"attestation", r.json()["typedData"]},
+                         {"digest", r.json()["digest"]}, {"novelty", nullptr}};
   const auto refused = call(*k->c2, "POST", "/v1/cosign/attestation", proposal, k->c2_key);
   EXPECT_EQ(refused.status, 409) << refused.body;
   const json body = refused.json();

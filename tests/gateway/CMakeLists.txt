@@ -24,6 +24,6 @@ add_dependencies(hanctl_hostile_json_tests hanctl)
 # The episode pipeline (gateway library): config, novelty and provenance without many gate runs (fast);
 # the accept paths on the real gate (slow: each gate run costs seconds).
 han_add_gtest(gateway_pipeline_tests SOURCES test_pipeline_config.cpp test_pipeline_novelty.cpp
-              test_pipeline_provenance.cpp LIBS han::gateway SQLite::SQLite3 LABELS fast)
+              test_pipeline_provenance.cpp test_pipeline_cosign.cpp LIBS han::gateway SQLite::SQLite3 LABELS fast)
 han_add_gtest(gateway_pipeline_accept_tests SOURCES test_pipeline_accept.cpp LIBS han::gateway SQLite::SQLite3
               LABELS slow)

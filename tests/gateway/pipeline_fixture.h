@@ -78,17 +78,26 @@ struct PipelineHarness {
   std::uint64_t now = kNow;
   std::unique_ptr<Pipeline> pipeline;
 
-  explicit PipelineHarness(GatewayConfig c = test_config()) : config(std::move(c)) {
+  /// `cosigner`: a `hanctl serve --cosigner` pipeline (its log copy in the temp folder) holding no binding.
+  explicit PipelineHarness(GatewayConfig c = test_config(), bool cosigner = false) : config(std::move(c)) {
     registry = registry::Registry::open(dir.file("r.db"), config.registry).value();
     std::vector<PrivateKey> keys;
-    keys.push_back(key_from_seed("oracle"));
+    keys.push_back(key_from_seed(cosigner ? "cosigner" : "oracle"));
     signer = OracleSigner::from_keys(std::move(keys));
-    pipeline = make_pipeline(signer);
-    bind(device, contributor);
+    pipeline = make_pipeline(signer, cosigner ? QuorumRole{nullptr, dir.file("cosigned_log.bin")} : QuorumRole{});
+    if (!cosigner) bind(device, contributor);
   }
 
-  std::unique_ptr<Pipeline> make_pipeline(std::shared_ptr<OracleSigner> s) {
-    return Pipeline::create({config, registry, shared_gate(), std::move(s), [this] { return now; }}).value();
+  std::unique_ptr<Pipeline> make_pipeline(std::shared_ptr<OracleSigner> s, QuorumRole quorum = {}) {
+    return Pipeline::create({config, registry, shared_gate(), std::move(s), [this] { return now; }}, std::move(quorum))
+        .value();
+  }
+
+  /// The binding of `dev` to `owner` as POST /v1/devices takes it, signed by `signer`.
+  json binding_document(const PrivateKey& dev, const PrivateKey& owner, const PrivateKey& signer) const {
+    const eip712::DeviceBinding b{dev.address(), owner.address(), now - 3600};
+    const auto& domain = registry->config().domain;
+    return {{"typedData", eip712::to_typed_data(b, domain)}, {"signature", sign_digest(signer, eip712::digest(b, domain)).hex()}};
   }
 
   void bind(const PrivateKey& dev, const PrivateKey& owner) {
@@ -127,7 +136,7 @@ struct PipelineHarness {
   std::string state() const {
     std::string s;
     for (const char* t : {"episodes", "attestations", "log_leaves", "eligibility", "signing_record", "embeddings",
-                          "epoch_capacity"}) {
+                          "epoch_capacity", "devices"}) {
       s += std::string(t) + "=" + std::to_string(count(std::string("SELECT COUNT(*) FROM ") + t)) + " ";
     }
     return s + registry->log_root().value().hex();

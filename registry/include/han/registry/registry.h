@@ -103,6 +103,13 @@ class Registry {
   /// DeviceBinding digest. One device, one contributor: any other binding of a bound device is refused.
   Status bind_device(const eip712::DeviceBinding& binding, const Signature& signature);
   Result<std::optional<Address>> device_contributor(const Address& device) const;
+  /// The stored binding of `device` with the contributor's signature (a quorum leader forwards it to its
+  /// co-signers, which verify it themselves: docs/chain.md).
+  struct StoredBinding {
+    eip712::DeviceBinding binding;
+    Signature signature;
+  };
+  Result<std::optional<StoredBinding>> device_binding(const Address& device) const;
 
   // --- veHAN (SPEC §6.1) ---
   /// Applies one mirrored chain event; a replayed event id is a no-op (a different payload under a known
