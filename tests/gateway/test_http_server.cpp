@@ -168,6 +168,25 @@ TEST_F(HttpServerTest, BodyAndHeaderLimits) {
   expect_error(c3.raw("NOT HTTP AT ALL\r\n\r\n"), 400, "bad_request", "request");
 }
 
+TEST_F(HttpServerTest, CustomMethodsShareOneMetricsSeries) {
+  start();
+  constexpr int kMethods = 40;
+  for (int i = 0; i < kMethods; ++i) {
+    const HttpReply r = client().raw("XMETHOD" + std::to_string(i) + " /healthz HTTP/1.1\r\nHost: x\r\n\r\n");
+    ASSERT_EQ(r.status, 405) << r.body;
+  }
+  const std::string m = client().get("/metrics").body;
+  std::size_t series = 0;
+  for (std::size_t at = m.find("\nhan_http_requests_total{"); at != std::string::npos;
+       at = m.find("\nhan_http_requests_total{", at + 1)) {
+    ++series;
+  }
+  EXPECT_LE(series, 3u) << m;  // GET /healthz 200 and the one "other" series (none per method)
+  EXPECT_NE(m.find("han_http_requests_total{method=\"other\",route=\"unmatched\",status=\"405\"} " +
+                   std::to_string(kMethods)), std::string::npos) << m;
+  EXPECT_EQ(m.find("XMETHOD"), std::string::npos);
+}
+
 TEST_F(HttpServerTest, SlowClientIsDropped) {
   start();
   auto c = client();

@@ -39,6 +39,17 @@ std::optional<double> metric(const nlohmann::json& body, const char* key, double
   return v->get<double>() / scale;
 }
 
+// The method label: the verbs the API routes, every other token (Beast accepts any) one "other", so that
+// a client cannot mint series ("-" is a request that could not be parsed).
+const std::string& method_label(const std::string& method) {
+  static const std::string kKnown[] = {"GET", "POST", "-"};
+  static const std::string kOther = "other";
+  for (const auto& m : kKnown) {
+    if (method == m) return m;
+  }
+  return kOther;
+}
+
 }  // namespace
 
 Metrics::Metrics(Probes probes)
@@ -57,7 +68,7 @@ Metrics::Metrics(Probes probes)
       signatures_(single_gauge(*reg_, "han_oracle_signatures_made", "Signatures the oracle signer has made since start")) {}
 
 void Metrics::request(const std::string& route, const std::string& method, int status, double seconds) {
-  requests_.Add({{"route", route}, {"method", method}, {"status", std::to_string(status)}}).Increment();
+  requests_.Add({{"route", route}, {"method", method_label(method)}, {"status", std::to_string(status)}}).Increment();
   latency_.Add({{"route", route}}, latency_buckets()).Observe(seconds);
 }
 
