@@ -227,6 +227,7 @@ std::vector<Field> make_fields() {
       plain("server", "max_body_bytes", [](C& c) -> auto& { return c.server.max_body_bytes; }),
       plain("server", "max_header_bytes", [](C& c) -> auto& { return c.server.max_header_bytes; }),
       plain("server", "read_timeout_ms", [](C& c) -> auto& { return c.server.read_timeout_ms; }),
+      plain("server", "max_connections", [](C& c) -> auto& { return c.server.max_connections; }),
       plain("server", "queue_capacity", [](C& c) -> auto& { return c.server.queue_capacity; }),
       plain("server", "queue_per_key", [](C& c) -> auto& { return c.server.queue_per_key; }),
       plain("server", "rate_per_s", [](C& c) -> auto& { return c.server.rate_per_s; }),

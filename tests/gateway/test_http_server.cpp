@@ -168,6 +168,56 @@ TEST_F(HttpServerTest, BodyAndHeaderLimits) {
   expect_error(c3.raw("NOT HTTP AT ALL\r\n\r\n"), 400, "bad_request", "request");
 }
 
+TEST_F(HttpServerTest, KeyIsCheckedBeforeTheBodyIsRead) {
+  config_.max_body_bytes = 8u << 20;
+  start();
+  // Headers announcing ~8 MB and no body at all: the answer comes without waiting for it (before the
+  // header was checked first, the server waited for the body until the read deadline, then closed).
+  const std::string head = "POST /v1/devices HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                           "Content-Length: 8000000\r\n";
+  const HttpReply none = client().raw(head + "\r\n");
+  expect_error(none, 401, "unauthorized", "Authorization");
+  EXPECT_FALSE(none.keep_alive);  // the unread body would be taken for the next request
+  expect_error(client().raw(head + "Authorization: Bearer not-a-key-at-all-000000\r\n\r\n"), 401, "unauthorized",
+               "Authorization");
+  expect_error(client().raw(head + "Authorization: Bearer " + kIndexer + "\r\n\r\n"), 403, "forbidden", "Authorization");
+  expect_error(client().raw("POST /v1/nothing HTTP/1.1\r\nHost: x\r\nContent-Length: 8000000\r\n\r\n"), 404,
+               "not_found", "path");
+  expect_error(client().raw("PUT /v1/devices HTTP/1.1\r\nHost: x\r\nContent-Length: 8000000\r\n\r\n"), 405,
+               "method_not_allowed", "method");
+  // A refusal of a request without a body keeps the connection; an admitted request still gets its body.
+  auto c = client();
+  expect_error(c.get("/v1/vehan/0x00000000000000000000000000000000000000b1"), 401, "unauthorized", "Authorization");
+  EXPECT_TRUE(c.connected());
+  expect_error(c.post("/v1/devices", "{}", kIngest), 400, "missing_field", "typedData");
+}
+
+TEST_F(HttpServerTest, ConnectionsBeyondTheCapAreRefused) {
+  config_.max_connections = 2;
+  start();
+  auto a = client(), b = client();
+  ASSERT_EQ(a.get("/healthz").status, 200);  // both held open (keep-alive)
+  ASSERT_EQ(b.get("/healthz").status, 200);
+  // The third is answered 503 at once, without the server reading a request (none is sent).
+  const HttpReply over = client().raw("");
+  expect_error(over, 503, "too_many_connections", "");
+  EXPECT_EQ(over.headers.at("Retry-After"), "1");
+  EXPECT_FALSE(over.keep_alive);
+  // The two held connections are still served.
+  EXPECT_EQ(a.get("/healthz").status, 200);
+  EXPECT_EQ(b.get("/healthz").status, 200);
+  EXPECT_NE(a.get("/metrics").body.find("han_overload_refusals_total{reason=\"too_many_connections\"} 1"),
+            std::string::npos);
+  // One closed: a new connection is served once the server has seen it close.
+  a.close();
+  int status = 0;
+  for (int i = 0; i < 500 && status != 200; ++i) {
+    status = client().get("/healthz").status;
+    if (status != 200) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(status, 200);
+}
+
 TEST_F(HttpServerTest, CustomMethodsShareOneMetricsSeries) {
   start();
   constexpr int kMethods = 40;

@@ -66,11 +66,20 @@ Answer Dispatcher::run(const Route& route, const Request& req) const {
   }
 }
 
-void Dispatcher::dispatch(Request req, Done done) {
+Dispatcher::Admitted Dispatcher::admit(Request& req) const {
   auto matched = router_.match(req);
-  if (auto* a = std::get_if<Answer>(&matched)) return done(std::move(*a), nullptr);
-  const Route& route = *std::get<const Route*>(matched);
-  if (auto refusal = authorize(route, req)) return done(std::move(*refusal), &route);
+  if (auto* a = std::get_if<Answer>(&matched)) return {nullptr, std::move(*a)};
+  const Route* route = std::get<const Route*>(matched);
+  return {route, authorize(*route, req)};
+}
+
+void Dispatcher::dispatch(Request req, Done done) {
+  Admitted admitted = admit(req);
+  if (admitted.refusal) return done(std::move(*admitted.refusal), admitted.route);
+  run_admitted(*admitted.route, std::move(req), std::move(done));
+}
+
+void Dispatcher::run_admitted(const Route& route, Request req, Done done) {
   if (!req.client_id.empty()) {
     if (auto wait = limiter_.take(req.client_id)) {
       return done(*refuse(429, "rate_limited", "too many requests for this API key", *wait), &route);

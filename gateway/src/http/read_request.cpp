@@ -20,13 +20,18 @@ Answer read_refusal(const beast::error_code& ec, const ServerConfig& config) {
   return error_answer(400, "bad_request", "malformed HTTP request: " + ec.message(), "request");
 }
 
-Request to_request(bhttp::request<bhttp::string_body>&& msg, std::string remote) {
+Request request_head(const bhttp::request<bhttp::string_body>& msg, std::string remote) {
   Request req;
   req.method = std::string(msg.method_string());
   split_target(std::string_view(msg.target().data(), msg.target().size()), req);
   req.authorization = std::string(msg[bhttp::field::authorization]);
-  req.body = std::move(msg.body());
   req.remote = std::move(remote);
+  return req;
+}
+
+Request to_request(bhttp::request<bhttp::string_body>&& msg, std::string remote) {
+  Request req = request_head(msg, std::move(remote));
+  req.body = std::move(msg.body());
   return req;
 }
 

@@ -21,7 +21,10 @@ using RequestParser = boost::beast::http::request_parser<boost::beast::http::str
 void apply_limits(RequestParser& parser, const ServerConfig& config);
 /// The answer to a request that could not be read (any error but the end of the stream or a timeout).
 Answer read_refusal(const boost::beast::error_code& ec, const ServerConfig& config);
-/// The parsed message as the router sees it (the query split, the Authorization header kept, never logged).
+/// The request line and headers as the router sees them (the query split, the Authorization header kept,
+/// never logged), without the body: what the session routes and authorizes before it reads one.
+Request request_head(const boost::beast::http::request<boost::beast::http::string_body>& msg, std::string remote);
+/// The parsed message as the router sees it: request_head() plus the body.
 Request to_request(boost::beast::http::request<boost::beast::http::string_body>&& msg, std::string remote);
 
 /// One request from the front of `raw` without a socket, as the session would read it.

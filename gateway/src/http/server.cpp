@@ -44,23 +44,56 @@ struct Server::Impl {
   explicit Impl(ServerDeps d)
       : core(std::move(d)),
         ioc(static_cast<int>(std::max(1u, core.deps.config.io_threads))),
-        acceptor(ioc),
-        session_ctx{core.dispatcher, core.metrics, core.deps.config, core.draining, pending} {}
+        accept_strand(net::make_strand(ioc)),
+        acceptor(accept_strand),
+        session_ctx{core.dispatcher, core.metrics, core.deps.config, core.draining, pending, connections} {}
 
+  // One accept at a time, on the acceptor's strand of this io_context (the handlers never run at once).
   void accept() {
     acceptor.async_accept(net::make_strand(ioc), [this](boost::system::error_code ec, tcp::socket socket) {
       if (ec == net::error::operation_aborted || !acceptor.is_open()) return;
-      if (!ec) start_session(std::move(socket), session_ctx);
+      if (ec) return accept();
+      if (connections >= static_cast<long>(core.deps.config.max_connections)) {
+        refuse_connection(std::move(socket));
+      } else {
+        if (refused_in_burst > 0) {
+          log_json(spdlog::level::info, "connection_limit_cleared", {{"refused", refused_in_burst}});
+          refused_in_burst = 0;
+        }
+        start_session(std::move(socket), session_ctx);
+      }
       accept();
     });
+  }
+
+  // Beyond max_connections: 503 at once, without reading the request, then close. Logged once a burst.
+  void refuse_connection(tcp::socket socket) {
+    core.metrics.refusal("too_many_connections");
+    if (refused_in_burst++ == 0) {
+      log_json(spdlog::level::warn, "connection_limit", {{"max_connections", core.deps.config.max_connections}});
+    }
+    static const std::string kBody =
+        R"({"error":"too_many_connections","detail":"the gateway has the most connections it may hold open","field":""})";
+    static const std::string kAnswer = "HTTP/1.1 503 Service Unavailable\r\nServer: han-gateway\r\n"
+                                       "Content-Type: application/json\r\nRetry-After: 1\r\nConnection: close\r\n"
+                                       "Content-Length: " + std::to_string(kBody.size()) + "\r\n\r\n" + kBody;
+    boost::system::error_code ec;
+    socket.non_blocking(true, ec);
+    if (!ec) socket.write_some(net::buffer(kAnswer), ec);  // a fresh socket's send buffer holds it
+    socket.shutdown(tcp::socket::shutdown_both, ec);
+    socket.close(ec);
   }
 
   Core core;
   net::io_context ioc;
   // Sessions waiting on a worker have no I/O pending; without this the I/O threads would return early.
   net::executor_work_guard<net::io_context::executor_type> keep_running = net::make_work_guard(ioc);
+  // The acceptor and its close run on one strand (shutdown() posts there too).
+  net::strand<net::io_context::executor_type> accept_strand;
   tcp::acceptor acceptor;
   std::atomic<long> pending{0};
+  std::atomic<long> connections{0};
+  std::uint64_t refused_in_burst = 0;  ///< connections refused since the last one admitted
   SessionContext session_ctx;
   std::unique_ptr<CheckpointTimer> timer;
   std::vector<std::thread> io_threads;
@@ -100,7 +133,7 @@ void Server::shutdown() {
   std::call_once(impl_->stopped, [this] {
     auto& im = *impl_;
     im.core.draining = true;
-    net::post(im.ioc, [&im] {
+    net::post(im.accept_strand, [&im] {
       boost::system::error_code ec;
       im.acceptor.close(ec);
     });

@@ -1,6 +1,7 @@
 #include "session.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <optional>
 
@@ -23,30 +24,59 @@ namespace net = boost::asio;
 class Session : public std::enable_shared_from_this<Session> {
  public:
   Session(net::ip::tcp::socket socket, SessionContext& ctx) : stream_(std::move(socket)), ctx_(ctx) {
+    ++ctx_.connections;
     beast::error_code ec;
     const auto ep = stream_.socket().remote_endpoint(ec);
     if (!ec) remote_ = ep.address().to_string();
   }
+  ~Session() { --ctx_.connections; }
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
 
   void start() { net::dispatch(stream_.get_executor(), beast::bind_front_handler(&Session::read, shared_from_this())); }
 
  private:
+  // The header first (one deadline for header and body together): the route and the key are checked
+  // before a byte of the body is read, so an unauthenticated client cannot make the server hold 8 MiB.
   void read() {
     parser_.emplace();
     apply_limits(*parser_, ctx_.config);
     stream_.expires_after(std::chrono::milliseconds(ctx_.config.read_timeout_ms));
-    bhttp::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&Session::on_read, shared_from_this()));
+    bhttp::async_read_header(stream_, buffer_, *parser_, beast::bind_front_handler(&Session::on_header, shared_from_this()));
   }
 
-  void on_read(beast::error_code ec, std::size_t) {
-    if (ec == bhttp::error::end_of_stream || ec == beast::error::timeout || ec == net::error::operation_aborted ||
-        ec == net::error::connection_reset || ec == net::error::eof) {
-      return close();
-    }
+  static bool gone(const beast::error_code& ec) {
+    return ec == bhttp::error::end_of_stream || ec == beast::error::timeout || ec == net::error::operation_aborted ||
+           ec == net::error::connection_reset || ec == net::error::eof;
+  }
+
+  void on_header(beast::error_code ec, std::size_t) {
+    if (gone(ec)) return close();
     started_ = std::chrono::steady_clock::now();
     if (ec) return refuse(read_refusal(ec, ctx_.config));
-    handle(parser_->release());
+    head_ = request_head(parser_->get(), remote_);
+    auto admitted = ctx_.dispatcher.admit(head_);
+    if (admitted.refusal) {
+      // 401/403/404/405 without reading the body; a connection whose body is still coming closes.
+      body_unread_ = !parser_->is_done();
+      keep_alive_ = !body_unread_ && parser_->get().keep_alive() && !ctx_.draining;
+      version_ = parser_->get().version();
+      ++ctx_.pending;
+      return write(std::move(*admitted.refusal), route_label(admitted.route), head_.method, text_route(admitted.route));
+    }
+    route_ = admitted.route;
+    if (parser_->is_done()) return handle();
+    bhttp::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&Session::on_body, shared_from_this()));
   }
+
+  void on_body(beast::error_code ec, std::size_t) {
+    if (gone(ec)) return close();
+    if (ec) return refuse(read_refusal(ec, ctx_.config));
+    handle();
+  }
+
+  static std::string route_label(const Route* route) { return route ? route->pattern : "unmatched"; }
+  static bool text_route(const Route* route) { return route && route->text; }
 
   // The request could not be read whole: answer, then close (the rest of its bytes are not HTTP).
   void refuse(Answer a) {
@@ -55,17 +85,19 @@ class Session : public std::enable_shared_from_this<Session> {
     write(std::move(a), "unparsed", "-");
   }
 
-  void handle(bhttp::request<bhttp::string_body> msg) {
+  void handle() {
+    auto msg = parser_->release();
     keep_alive_ = msg.keep_alive() && !ctx_.draining;
     version_ = msg.version();
-    Request req = to_request(std::move(msg), remote_);
+    Request req = std::move(head_);
+    req.body = std::move(msg.body());
     stream_.expires_never();  // the answer may take a validator run; the deadline is for reading only
     ++ctx_.pending;
     auto self = shared_from_this();
     const std::string method = req.method;
-    ctx_.dispatcher.dispatch(std::move(req), [self, method](Answer a, const Route* route) {
-      std::string name = route ? route->pattern : "unmatched";
-      const bool text = route && route->text;
+    ctx_.dispatcher.run_admitted(*route_, std::move(req), [self, method](Answer a, const Route* route) {
+      std::string name = route_label(route);
+      const bool text = text_route(route);
       net::post(self->stream_.get_executor(), [self, a = std::move(a), name = std::move(name), method, text]() mutable {
         self->write(std::move(a), name, method, text);
       });
@@ -103,6 +135,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void on_write(beast::error_code ec, std::size_t) {
     --ctx_.pending;
+    if (!ec && body_unread_) return linger();
     if (ec || !keep_alive_) return close();
     read();
   }
@@ -113,9 +146,29 @@ class Session : public std::enable_shared_from_this<Session> {
     stream_.close();
   }
 
+  // After a refusal sent before the body: stop sending, then discard what the client still sends (a close
+  // with unread bytes would reset the connection, and the client could lose the answer) until it closes,
+  // for one read deadline at most; nothing is kept.
+  void linger() {
+    beast::error_code ec;
+    stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+    stream_.expires_after(std::chrono::milliseconds(ctx_.config.read_timeout_ms));
+    discard();
+  }
+  void discard() {
+    stream_.async_read_some(net::buffer(discard_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      if (ec) return self->stream_.close();
+      self->discard();
+    });
+  }
+
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_;
   std::optional<RequestParser> parser_;
+  Request head_;                    ///< the request read so far (no body), admitted by the dispatcher
+  const Route* route_ = nullptr;    ///< its route
+  bool body_unread_ = false;        ///< refused before its body: linger() rather than read the next one
+  std::array<char, 4096> discard_{};
   bhttp::response<bhttp::string_body> res_;
   SessionContext& ctx_;
   std::string remote_;

@@ -1,5 +1,6 @@
 // One TCP connection: HTTP/1.1 keep-alive, header and body limits (431/413), a read deadline for slow
-// clients, and no read while an answer is pending (answers go out in request order).
+// clients, and no read while an answer is pending (answers go out in request order). The header is read
+// and the request routed and authorized (404/405/401/403) before the body is read.
 #pragma once
 
 #include <atomic>
@@ -18,6 +19,7 @@ struct SessionContext {
   const ServerConfig& config;
   const std::atomic<bool>& draining;
   std::atomic<long>& pending;  ///< requests dispatched whose answer is not yet written
+  std::atomic<long>& connections;  ///< sessions alive (the acceptor refuses beyond config.max_connections)
 };
 
 /// Starts serving `socket` (which must be bound to a strand); the session keeps itself alive.
