@@ -14,6 +14,10 @@ add_dependencies(hanctl_zoo_tests hanctl)
 # The transport in-process on a real socket with a real registry (episode work: a controllable backend).
 han_add_gtest(http_server_tests SOURCES test_http_server.cpp LIBS han::gateway_http Boost::headers LABELS fast)
 han_compiles_asio(http_server_tests)
+# The accept loop out of descriptors (a forked child server under a low RLIMIT_NOFILE): its own program, so
+# that it forks before any thread exists.
+han_add_gtest(http_accept_tests SOURCES test_http_accept.cpp LIBS han::gateway_http Boost::headers LABELS fast)
+han_compiles_asio(http_accept_tests)
 # --- end HTTP server ---
 
 # hanctl on hostile JSON (issue 9): --batch isolation, no echo of unparsable input, duplicate keys.

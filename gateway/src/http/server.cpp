@@ -5,6 +5,7 @@
 #include <thread>
 
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/strand.hpp>
@@ -52,7 +53,7 @@ struct Server::Impl {
   void accept() {
     acceptor.async_accept(net::make_strand(ioc), [this](boost::system::error_code ec, tcp::socket socket) {
       if (ec == net::error::operation_aborted || !acceptor.is_open()) return;
-      if (ec) return accept();
+      if (ec) return accept_failed(ec);
       if (connections >= static_cast<long>(core.deps.config.max_connections)) {
         refuse_connection(std::move(socket));
       } else {
@@ -63,6 +64,22 @@ struct Server::Impl {
         start_session(std::move(socket), session_ctx);
       }
       accept();
+    });
+  }
+
+  // Out of descriptors or buffers (EMFILE, ENFILE, ENOBUFS, ...): the pending connection stays queued, so
+  // accepting again at once would spin; wait a little, logging the first failure of each second.
+  void accept_failed(const boost::system::error_code& ec) {
+    ++accept_failures;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_accept_log >= std::chrono::seconds(1)) {
+      log_json(spdlog::level::warn, "accept_failed", {{"error", ec.message()}, {"failures", accept_failures}});
+      last_accept_log = now;
+      accept_failures = 0;
+    }
+    retry.expires_after(kAcceptRetry);
+    retry.async_wait([this](boost::system::error_code wait_ec) {
+      if (!wait_ec && acceptor.is_open()) accept();
     });
   }
 
@@ -84,16 +101,21 @@ struct Server::Impl {
     socket.close(ec);
   }
 
+  static constexpr std::chrono::milliseconds kAcceptRetry{50};
+
   Core core;
   net::io_context ioc;
   // Sessions waiting on a worker have no I/O pending; without this the I/O threads would return early.
   net::executor_work_guard<net::io_context::executor_type> keep_running = net::make_work_guard(ioc);
-  // The acceptor and its close run on one strand (shutdown() posts there too).
+  // The acceptor, its retry timer and their close run on one strand (shutdown() posts there too).
   net::strand<net::io_context::executor_type> accept_strand;
   tcp::acceptor acceptor;
+  net::steady_timer retry{accept_strand};  ///< re-arms the accept after a failure
   std::atomic<long> pending{0};
   std::atomic<long> connections{0};
   std::uint64_t refused_in_burst = 0;  ///< connections refused since the last one admitted
+  std::uint64_t accept_failures = 0;   ///< since the last accept_failed line
+  std::chrono::steady_clock::time_point last_accept_log{};
   SessionContext session_ctx;
   std::unique_ptr<CheckpointTimer> timer;
   std::vector<std::thread> io_threads;
@@ -136,6 +158,7 @@ void Server::shutdown() {
     net::post(im.accept_strand, [&im] {
       boost::system::error_code ec;
       im.acceptor.close(ec);
+      im.retry.cancel();
     });
     im.core.pool.drain();  // every admitted job runs to its end; its answer is posted to its session
     if (im.timer) im.timer->stop();
