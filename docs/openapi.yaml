@@ -20,7 +20,7 @@ components:
       type: object
       required: [error, detail, field]
       properties:
-        error: {type: string, description: "stable code, e.g. missing_field, invalid_field, unauthorized, forbidden, rate_limited, queue_full, client_queue_full, shutting_down, body_too_large, headers_too_large, not_found, method_not_allowed, claims_disabled, device_not_bound, invalid_submission_signature, episode_hash_mismatch"}
+        error: {type: string, description: "stable code, e.g. missing_field, invalid_field, unauthorized, forbidden, rate_limited, queue_full, client_queue_full, shutting_down, too_many_connections, body_too_large, headers_too_large, not_found, method_not_allowed, claims_disabled, device_not_bound, invalid_submission_signature, episode_hash_mismatch"}
         detail: {type: string}
         field: {type: string, description: "the offending input path (e.g. motionCsv.frames[3].joints[2], Authorization, index); empty when none"}
     Address: {type: string, pattern: "^0x[0-9a-fA-F]{40}$"}
