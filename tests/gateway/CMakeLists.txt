@@ -14,6 +14,10 @@ add_dependencies(hanctl_zoo_tests hanctl)
 # The transport in-process on a real socket with a real registry (episode work: a controllable backend).
 han_add_gtest(http_server_tests SOURCES test_http_server.cpp LIBS han::gateway_http Boost::headers LABELS fast)
 han_compiles_asio(http_server_tests)
+# The accept loop out of descriptors (a forked child server under a low RLIMIT_NOFILE): its own program, so
+# that it forks before any thread exists.
+han_add_gtest(http_accept_tests SOURCES test_http_accept.cpp LIBS han::gateway_http Boost::headers LABELS fast)
+han_compiles_asio(http_accept_tests)
 # --- end HTTP server ---
 
 # hanctl on hostile JSON (issue 9): --batch isolation, no echo of unparsable input, duplicate keys.
@@ -24,6 +28,6 @@ add_dependencies(hanctl_hostile_json_tests hanctl)
 # The episode pipeline (gateway library): config, novelty and provenance without many gate runs (fast);
 # the accept paths on the real gate (slow: each gate run costs seconds).
 han_add_gtest(gateway_pipeline_tests SOURCES test_pipeline_config.cpp test_pipeline_novelty.cpp
-              test_pipeline_provenance.cpp LIBS han::gateway SQLite::SQLite3 LABELS fast)
+              test_pipeline_provenance.cpp test_pipeline_cosign.cpp LIBS han::gateway SQLite::SQLite3 LABELS fast)
 han_add_gtest(gateway_pipeline_accept_tests SOURCES test_pipeline_accept.cpp LIBS han::gateway SQLite::SQLite3
               LABELS slow)
