@@ -23,10 +23,15 @@ Result<std::vector<Bytes32>> read_leaves(int fd, const std::string& path) {
   const std::uint64_t whole = static_cast<std::uint64_t>(st.st_size) / 32;
   if (static_cast<std::uint64_t>(st.st_size) != whole * 32 && ::ftruncate(fd, static_cast<off_t>(whole * 32)) != 0)
     return write_error("cannot drop the torn tail of " + path);
-  std::vector<Bytes32> out(whole);
-  for (std::uint64_t i = 0; i < whole; ++i) {
-    if (::pread(fd, out[i].bytes.data(), 32, static_cast<off_t>(i * 32)) != 32) return write_error("cannot read " + path);
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(whole * 32));
+  std::size_t done = 0;
+  while (done < buf.size()) {  // in as few reads as the kernel allows, not one per leaf
+    const ssize_t n = ::pread(fd, buf.data() + done, buf.size() - done, static_cast<off_t>(done));
+    if (n <= 0) return write_error("cannot read " + path);
+    done += static_cast<std::size_t>(n);
   }
+  std::vector<Bytes32> out(whole);
+  for (std::uint64_t i = 0; i < whole; ++i) std::memcpy(out[i].bytes.data(), buf.data() + i * 32, 32);
   return out;
 }
 
@@ -47,9 +52,17 @@ CosignLog::~CosignLog() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+CosignLog::CosignLog(int fd, std::vector<Bytes32> leaves) : fd_(fd), leaves_(std::move(leaves)) {
+  for (const auto& l : leaves_) held_.push(registry::merkle::leaf_hash(l.view()));
+}
+
 Bytes32 CosignLog::root_with(std::uint64_t size, const std::vector<Bytes32>& more) const {
   registry::merkle::RootAccumulator acc;
-  for (std::uint64_t i = 0; i < size; ++i) acc.push(registry::merkle::leaf_hash(leaves_[i].view()));
+  if (size == leaves_.size()) {
+    acc = held_;
+  } else {
+    for (std::uint64_t i = 0; i < size; ++i) acc.push(registry::merkle::leaf_hash(leaves_[i].view()));
+  }
   for (const auto& d : more) acc.push(registry::merkle::leaf_hash(d.view()));
   return acc.root();
 }
@@ -68,6 +81,7 @@ Status CosignLog::append(const std::vector<Bytes32>& leaves) {
   }
   if (::fdatasync(fd_) != 0) return write_error("cannot sync");
   leaves_.insert(leaves_.end(), leaves.begin(), leaves.end());
+  for (const auto& l : leaves) held_.push(registry::merkle::leaf_hash(l.view()));
   return ok_status();
 }
 

@@ -12,6 +12,7 @@
 
 #include "han/eip712/bytes.h"
 #include "han/eip712/result.h"
+#include "han/registry/merkle.h"
 
 namespace han::gateway {
 
@@ -26,14 +27,17 @@ class CosignLog {
   std::uint64_t size() const { return leaves_.size(); }
   const Bytes32& leaf(std::uint64_t i) const { return leaves_[i]; }
   /// RFC 6962 root of the first `size` leaves held, followed by `more` (the leaves it does not hold yet).
+  /// O(|more| + log n) when `size` is every leaf held (each checkpoint extends the tree); a smaller size
+  /// (an older checkpoint proposed again) rehashes its prefix.
   Bytes32 root_with(std::uint64_t size, const std::vector<Bytes32>& more) const;
   /// Appends `leaves` and fsyncs (`cosign_log_write` on failure: nothing may be signed then).
   Status append(const std::vector<Bytes32>& leaves);
 
  private:
-  CosignLog(int fd, std::vector<Bytes32> leaves) : fd_(fd), leaves_(std::move(leaves)) {}
+  CosignLog(int fd, std::vector<Bytes32> leaves);
   int fd_ = -1;
   std::vector<Bytes32> leaves_;
+  registry::merkle::RootAccumulator held_;  ///< the subtrees over every leaf held, kept with leaves_
 };
 
 }  // namespace han::gateway

@@ -109,5 +109,40 @@ TEST(CosignLog, AppendsDurablyAndDropsATornTail) {
   EXPECT_EQ(gateway::CosignLog::open(path).value()->root_with(5, {}), acc.root());
 }
 
+// root_with keeps the subtrees of every leaf held (a checkpoint extends the tree: no rehash of the whole
+// log per proposal); after every append and every reopen, from the full size and from any prefix, the root
+// is the one a fresh tree over the same leaves gives.
+TEST(CosignLog, RootOverHeldAndProposedLeavesMatchesAFreshTreeAtEverySize) {
+  registry::testing::TempDir dir;
+  const std::string path = dir.file("leaves.bin");
+  std::vector<Bytes32> leaves;
+  for (int i = 0; i < 12; ++i) leaves.push_back(keccak256(std::string_view("leaf" + std::to_string(i))));
+  const auto fresh_root = [&](std::size_t n) {
+    registry::merkle::RootAccumulator acc;
+    for (std::size_t i = 0; i < n; ++i) acc.push(registry::merkle::leaf_hash(leaves[i].view()));
+    return acc.root();
+  };
+  const auto check = [&](const gateway::CosignLog& log) {
+    const std::size_t held = log.size();
+    for (std::size_t size = 0; size <= held; ++size) {
+      for (std::size_t more = 0; size + more <= leaves.size(); more += 3) {
+        const std::vector<Bytes32> extra(leaves.begin() + static_cast<std::ptrdiff_t>(size),
+                                         leaves.begin() + static_cast<std::ptrdiff_t>(size + more));
+        EXPECT_EQ(log.root_with(size, extra), fresh_root(size + more)) << "held " << held << " size " << size << " more " << more;
+      }
+    }
+  };
+  std::size_t at = 0;
+  for (std::size_t step : {1, 2, 4, 3}) {
+    auto log = gateway::CosignLog::open(path).value();
+    ASSERT_EQ(log->size(), at);
+    check(*log);
+    ASSERT_TRUE(log->append({leaves.begin() + static_cast<std::ptrdiff_t>(at),
+                             leaves.begin() + static_cast<std::ptrdiff_t>(at + step)}).ok());
+    at += step;
+    check(*log);
+  }
+}
+
 }  // namespace
 }  // namespace han::test
