@@ -27,6 +27,7 @@ constexpr const char* kIngest = "ingest-key-0123456789abcdef";
 constexpr const char* kIngest2 = "ingest-key-second-0123456789";
 constexpr const char* kIndexer = "indexer-key-0123456789abcdef";
 constexpr const char* kAuditor = "auditor-key-0123456789abcdef";
+constexpr const char* kAdmin = "admin-key-0123456789abcdef01";
 constexpr std::uint64_t kNow = 1'800'000'000;
 
 // A gate-like job the test can hold and release, to fill the pool on purpose.
@@ -349,6 +350,28 @@ TEST_F(HttpServerTest, RateLimitPerKey) {
   expect_error(limited, 429, "rate_limited", "");
   EXPECT_GE(std::stoi(limited.headers.at("Retry-After")), 1);
   EXPECT_EQ(c.get(path, {{"Authorization", std::string("Bearer ") + kIndexer}}).status, 200);  // another key
+}
+
+// Signing a checkpoint may wait on every co-signer of a quorum (quorum.timeout_ms): it runs on a worker,
+// so the I/O thread keeps serving while it waits. With one I/O thread, a checkpoint held on the latch must
+// not hold /healthz (the wait_for only bounds how long a regression hangs the test).
+TEST_F(HttpServerTest, CheckpointSigningDoesNotHoldTheIoThread) {
+  config_.io_threads = 1;
+  ASSERT_TRUE(reg_->add_api_key("admin", registry::Role::admin, kAdmin, kNow).ok());
+  EpisodeBackend b;
+  b.make_checkpoint = [this] {
+    latch_.wait();
+    return Answer{201, {{"treeSize", 0}}, {}};
+  };
+  start(std::move(b));
+  auto cp = std::async(std::launch::async, [this] { return client().post("/v1/log/checkpoint", "", kAdmin); });
+  latch_.wait_entered(1);
+  auto health = std::async(std::launch::async, [this] { return client().get("/healthz"); });
+  const bool answered = health.wait_for(std::chrono::seconds(20)) == std::future_status::ready;
+  latch_.release();
+  EXPECT_TRUE(answered) << "/healthz waited for the checkpoint's signing";
+  EXPECT_EQ(health.get().status, 200);
+  EXPECT_EQ(cp.get().status, 201);
 }
 
 TEST_F(HttpServerTest, ShutdownFinishesAdmittedWorkAndRefusesNew) {

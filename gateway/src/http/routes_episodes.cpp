@@ -39,7 +39,8 @@ void add_episode_routes(Router& router, const RouteContext& ctx) {
   router.add({"GET", "/v1/log/checkpoint", {}, false, false, [&be](const Request&) {
                 return be.latest_checkpoint ? be.latest_checkpoint() : not_ready("the checkpoint store");
               }});
-  router.add({"POST", "/v1/log/checkpoint", {Role::admin}, false, false, [&be](const Request&) {
+  // Pooled: with a quorum, signing waits on the co-signers (up to quorum.timeout_ms), never on an I/O thread.
+  router.add({"POST", "/v1/log/checkpoint", {Role::admin}, true, false, [&be](const Request&) {
                 return be.make_checkpoint ? be.make_checkpoint() : not_ready("checkpoint signing");
               }});
 }
