@@ -184,20 +184,64 @@ Result<std::vector<Signature>> sign_attestation(const Pipeline::Impl& p, const A
                     *p.deps.signer, digest);
 }
 
-Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, const Assessed& a, const json& body) {
+// What a reservation keeps so that a retry (or another instance) signs the same message again: the
+// attestation as typed data, and the novelty and Q it was derived from (both vary with the corpus).
+std::string reservation_message(const Pipeline::Impl& p, const eip712::MotionAttestation& att, const Assessed& a) {
+  return json{{"typedData", eip712::to_typed_data(att, p.domain())},
+              {"quality", a.quality},
+              {"novelty", a.novelty ? json(*a.novelty) : json(nullptr)}}
+      .dump();
+}
+
+// The attestation an earlier reservation was made for, its novelty and Q put back into `a`. A request for
+// another contributor or task is refused naming the field; a reservation from before schema 4 kept only
+// its timestamp, so the rest is derived again (and may differ: signing_conflict).
+Result<eip712::MotionAttestation> reserved_attestation(const Pipeline::Impl& p, Assessed& a,
+                                                       const registry::SigningReservation& r) {
+  if (r.message.empty()) return attestation_of(a, r.timestamp);
+  const json doc = json::parse(r.message, nullptr, false);
+  if (!doc.is_object() || !doc.contains("typedData") || !doc.contains("quality") || !doc["quality"].is_number() ||
+      !doc.contains("novelty") || !(doc["novelty"].is_null() || doc["novelty"].is_number()))
+    return make_error("reservation_unreadable", "the signing reservation's message cannot be read", "digest");
+  auto att = eip712::motion_attestation_from_typed_data(doc["typedData"], p.domain());
+  if (!att) return make_error("reservation_unreadable", "the signing reservation's message: " + att.error().detail, "digest");
+  if (att->contributor != a.request.contributor)
+    return make_error("reservation_differs",
+                      "this episode's attestation was reserved for contributor " + att->contributor.checksummed(),
+                      "contributor");
+  if (att->task_id != eip712::task_id(a.request.task))
+    return make_error("reservation_differs", "this episode's attestation was reserved for another task", "task");
+  a.quality = doc["quality"].get<double>();
+  a.novelty = doc["novelty"].is_null() ? std::nullopt : std::optional<double>(doc["novelty"].get<double>());
+  return *att;
+}
+
+registry::WeightFactors weight_of(const Pipeline::Impl& p, const Assessed& a, int band) {
+  return weight_factors(a.request.task, a.request.diversity, band, p.deps.config.quality,
+                        p.deps.gate->config().bands);
+}
+
+Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, Assessed& a, const json& body) {
   registry::Registry& reg = *p.deps.registry;
   const ByteView subject = a.episode_hash.view();
-  const registry::WeightFactors weight = weight_factors(a.request.task, a.request.diversity,
-                                                        validator::band_number(a.gate.band), p.deps.config.quality,
-                                                        p.deps.gate->config().bands);
-  // What the registry would refuse to store (a non-finite Q, N or factor: 400 naming it) is never signed.
-  if (auto s = registry::check_scores(a.quality, a.novelty, weight); !s) return s.error();
-  auto earlier = reg.signing_reservation(registry::SigningKind::attestation, subject);
-  if (!earlier) return earlier.error();
-  const auto att = attestation_of(a, *earlier ? (*earlier)->timestamp : p.now());
-  auto reserved = reg.reserve_signing(registry::SigningKind::attestation, subject, eip712::digest(att, p.domain()),
-                                      att.timestamp);
+  // What the registry would refuse to store (a non-finite Q, N or factor: 400 naming it) is never reserved.
+  if (auto s = registry::check_scores(a.quality, a.novelty, weight_of(p, a, validator::band_number(a.gate.band))); !s)
+    return s.error();
+  // One atomic step for every instance on this database: an earlier reservation (a retry's, or another
+  // instance's attempt) wins, and its attestation is rebuilt exactly as it was reserved.
+  auto att = attestation_of(a, p.now());
+  auto reserved = reg.find_or_reserve_signing(registry::SigningKind::attestation, subject,
+                                              eip712::digest(att, p.domain()), att.timestamp,
+                                              reservation_message(p, att, a));
   if (!reserved) return reserved.error();
+  if (!reserved->fresh) {
+    auto earlier = reserved_attestation(p, a, *reserved);
+    if (!earlier) return earlier.error();
+    att = *earlier;
+    if (eip712::digest(att, p.domain()) != reserved->digest)
+      return make_error("signing_conflict", "a different digest was already reserved for this subject", "digest");
+  }
+  const registry::WeightFactors weight = weight_of(p, a, att.band);
   registry::AcceptRequest r;
   r.attestation = att;
   r.signatures = reserved->signatures;
@@ -247,6 +291,11 @@ Answer Pipeline::submit_episode(const nlohmann::json& request) const {
   if (auto s = gate_and_quality(*impl_, a); !s) return answer_error(s.error());
   if (a.gate.band == validator::Band::reject) return reject(*impl_, a);
   auto out = attest(*impl_, a, request);
+  if (!out && out.error().code == "signing_conflict") {
+    // Another attempt (this instance's or another's on the same database) was recorded first.
+    auto stored = impl_->deps.registry->find_attestation(a.episode_hash);
+    if (stored && *stored) return answer_stored(*impl_, **stored, 200);
+  }
   if (!out) return answer_error(out.error());
   return answer_stored(*impl_, out->stored, out->duplicate ? 200 : 201);
 }

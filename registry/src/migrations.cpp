@@ -134,7 +134,13 @@ CREATE TABLE chain_cursors(name TEXT PRIMARY KEY, next_block INTEGER NOT NULL) W
 )sql";
 // ---- end chain ----
 
-constexpr const char* kMigrations[] = {kV1, kV2, kV3Chain};
+// Version 4: a signing reservation keeps the message it reserved (the gateway: the attestation and its
+// novelty and Q), so a retry rebuilds the same digest whatever changed since (the corpus, the clock).
+constexpr const char* kV4 = R"sql(
+ALTER TABLE signing_record ADD COLUMN message TEXT;
+)sql";
+
+constexpr const char* kMigrations[] = {kV1, kV2, kV3Chain, kV4};
 
 // One schema text for both backends: PostgreSQL gets it with its type names (pg_ddl).
 void apply(sql::Db& db, const char* ddl) {

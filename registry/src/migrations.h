@@ -6,7 +6,7 @@
 
 namespace han::registry {
 
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 
 /// Brings the schema to kSchemaVersion. Refuses (`schema_too_new`) a database from a newer release.
 Status migrate(sql::Db& db);

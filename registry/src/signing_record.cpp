@@ -24,32 +24,41 @@ Bytes checkpoint_subject(std::uint64_t tree_size) {
 }
 
 std::optional<SigningReservation> find(sql::Db& db, SigningKind kind, ByteView subject) {
-  auto& st = db.q("SELECT digest, recorded_at, signatures FROM signing_record WHERE kind = ?1 AND subject = ?2",
-                  kind_name(kind), subject);
+  auto& st = db.q(
+      "SELECT digest, recorded_at, signatures, COALESCE(message, '') FROM signing_record "
+      "WHERE kind = ?1 AND subject = ?2",
+      kind_name(kind), subject);
   if (!st.step()) return std::nullopt;
   SigningReservation r;
   r.digest = st.b32(0);
   r.timestamp = st.u64(1);
   r.signatures = signatures_col(st, 2);
+  r.message = st.text(3);
   st.reset();
+  return r;
+}
+
+Result<SigningReservation> find_or_reserve(sql::Db& db, SigningKind kind, ByteView subject, const Bytes32& digest,
+                                           std::uint64_t timestamp, const std::string& message) {
+  if (auto existing = find(db, kind, subject)) return *existing;
+  // Stored as a signed 64-bit SQLite integer.
+  if (timestamp > std::uint64_t{1} << 62) return make_error("invalid_timestamp", "timestamp out of range", "timestamp");
+  db.q("INSERT INTO signing_record(kind, subject, digest, signatures, recorded_at, message) "
+       "VALUES(?1, ?2, ?3, ?4, ?5, ?6)",
+       kind_name(kind), subject, digest, Bytes{}, timestamp, message)
+      .run();
+  SigningReservation r;
+  r.digest = digest;
+  r.timestamp = timestamp;
+  r.message = message;
+  r.fresh = true;
   return r;
 }
 
 Result<SigningReservation> reserve(sql::Db& db, SigningKind kind, ByteView subject, const Bytes32& digest,
                                    std::uint64_t timestamp) {
-  if (auto existing = find(db, kind, subject)) {
-    if (existing->digest != digest) return conflict();
-    return *existing;
-  }
-  // Stored as a signed 64-bit SQLite integer.
-  if (timestamp > std::uint64_t{1} << 62) return make_error("invalid_timestamp", "timestamp out of range", "timestamp");
-  db.q("INSERT INTO signing_record(kind, subject, digest, signatures, recorded_at) VALUES(?1, ?2, ?3, ?4, ?5)",
-       kind_name(kind), subject, digest, Bytes{}, timestamp)
-      .run();
-  SigningReservation r;
-  r.digest = digest;
-  r.timestamp = timestamp;
-  r.fresh = true;
+  auto r = find_or_reserve(db, kind, subject, digest, timestamp, {});
+  if (r && r->digest != digest) return conflict();
   return r;
 }
 
@@ -71,6 +80,13 @@ Result<std::vector<Signature>> record(sql::Db& db, SigningKind kind, ByteView su
 Result<SigningReservation> Registry::reserve_signing(SigningKind kind, ByteView subject, const Bytes32& digest,
                                                      std::uint64_t timestamp) {
   return impl_->write([&](sql::Db& db) { return signing::reserve(db, kind, subject, digest, timestamp); });
+}
+
+Result<SigningReservation> Registry::find_or_reserve_signing(SigningKind kind, ByteView subject,
+                                                             const Bytes32& digest, std::uint64_t timestamp,
+                                                             const std::string& message) {
+  return impl_->write(
+      [&](sql::Db& db) { return signing::find_or_reserve(db, kind, subject, digest, timestamp, message); });
 }
 
 Result<std::optional<SigningReservation>> Registry::signing_reservation(SigningKind kind, ByteView subject) const {

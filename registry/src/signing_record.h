@@ -17,6 +17,10 @@ std::string_view kind_name(SigningKind kind);
 Bytes checkpoint_subject(std::uint64_t tree_size);
 
 std::optional<SigningReservation> find(sql::Db& db, SigningKind kind, ByteView subject);
+/// In one step: the reservation for (kind, subject) if there is one (whatever its digest), else a new one
+/// of `digest`, `timestamp` and `message` (fresh = true).
+Result<SigningReservation> find_or_reserve(sql::Db& db, SigningKind kind, ByteView subject, const Bytes32& digest,
+                                           std::uint64_t timestamp, const std::string& message);
 /// Reserves (kind, subject, digest) or returns the same reservation again; a different digest is
 /// `signing_conflict`.
 Result<SigningReservation> reserve(sql::Db& db, SigningKind kind, ByteView subject, const Bytes32& digest,

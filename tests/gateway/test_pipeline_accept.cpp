@@ -102,6 +102,98 @@ TEST(PipelineAccept, RetryAfterInterruptedAttemptSignsTheReservedDigest) {
   EXPECT_EQ(h.signer->signatures_made(), 1u);
 }
 
+// The first attempt reserved its digest and failed; meanwhile a nearer episode of the same task was
+// accepted, so N and Q derived now would differ. The retry still signs the reserved attestation, and the
+// accepted record holds the N it was derived from.
+TEST(PipelineAccept, RetryAfterTheCorpusChangedSignsTheReservedAttestation) {
+  PipelineHarness h;
+  const std::string csv = walk_csv(66);
+  json first = h.request(csv);
+  first["embedding"] = {1.0, 2.0};
+  auto keyless = h.make_pipeline(OracleSigner::from_keys({}));
+  ASSERT_EQ(keyless->submit_episode(first).status, 500);
+  const auto reserved =
+      h.registry->signing_reservation(registry::SigningKind::attestation, csv_hash(csv).view()).value();
+  ASSERT_TRUE(reserved.has_value());
+
+  json near = h.request(walk_csv(67));
+  near["embedding"] = {1.0, 2.0};
+  const Answer other = h.pipeline->submit_episode(near);
+  ASSERT_EQ(other.status, 201) << other.body.dump();
+
+  h.now += 120;
+  const Answer retry = h.pipeline->submit_episode(first);
+  ASSERT_EQ(retry.status, 201) << retry.body.dump();
+  EXPECT_EQ(retry.body["digest"], reserved->digest.hex());
+  EXPECT_EQ(retry.body["typedData"]["message"]["timestamp"], kNow);
+  // Both were derived from the same (empty) corpus: the same Q, the same N recorded.
+  EXPECT_EQ(retry.body["typedData"]["message"]["qualityBps"], other.body["typedData"]["message"]["qualityBps"]);
+  const auto e = h.registry->eligibility(h.contributor.address()).value();
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].novelty, e[1].novelty);
+}
+
+// Another contributor's request for an episode reserved for this one: 409 naming the field.
+TEST(PipelineAccept, RetryForAnotherContributorIsRefusedNamingIt) {
+  PipelineHarness h;
+  const std::string csv = walk_csv(68);
+  auto keyless = h.make_pipeline(OracleSigner::from_keys({}));
+  ASSERT_EQ(keyless->submit_episode(h.request(csv)).status, 500);
+  h.contributor = key_from_seed("another contributor");
+  const PrivateKey dev = key_from_seed("another device");
+  h.bind(dev, h.contributor);
+  const Answer a = h.pipeline->submit_episode(h.request(csv, h.now - 60, dev));
+  EXPECT_EQ(a.status, 409) << a.body.dump();
+  EXPECT_EQ(a.body["error"], "reservation_differs");
+  EXPECT_EQ(a.body["field"], "contributor");
+  EXPECT_EQ(h.signer->signatures_made(), 0u);
+}
+
+// Two instances on one database, their clocks 7 s apart. The second reads no attestation and no
+// reservation, then (its clock read for the timestamp) the first instance handles the same episode.
+struct TwoInstances {
+  PipelineHarness h;
+  std::shared_ptr<registry::Registry> registry2 = registry::Registry::open(h.dir.file("r.db"), h.config.registry).value();
+  int clock_reads = 0;
+  std::function<void()> meanwhile;
+  std::unique_ptr<Pipeline> second =
+      Pipeline::create({h.config, registry2, shared_gate(), h.signer, [this] {
+                          if (++clock_reads == 2 && meanwhile) meanwhile();
+                          return h.now + 7;
+                        }})
+          .value();
+};
+
+TEST(PipelineAccept, SecondInstanceAnswersTheFirstInstancesAttestation) {
+  TwoInstances t;
+  const json req = t.h.request(walk_csv(69));
+  Answer first;
+  t.meanwhile = [&] { first = t.h.pipeline->submit_episode(req); };
+  const Answer second = t.second->submit_episode(req);
+  ASSERT_EQ(first.status, 201) << first.body.dump();
+  ASSERT_EQ(second.status, 200) << second.body.dump();
+  EXPECT_EQ(second.body["digest"], first.body["digest"]);
+  EXPECT_EQ(second.body["typedData"]["message"]["timestamp"], kNow);
+  EXPECT_EQ(t.h.count("SELECT COUNT(*) FROM log_leaves"), 1);
+}
+
+// The first instance's attempt reserved and stopped (its key failed): the second signs that reservation.
+TEST(PipelineAccept, SecondInstanceCompletesTheFirstInstancesReservation) {
+  TwoInstances t;
+  const json req = t.h.request(walk_csv(70));
+  auto keyless = t.h.make_pipeline(OracleSigner::from_keys({}));
+  Answer first;
+  t.meanwhile = [&] { first = keyless->submit_episode(req); };
+  const Answer second = t.second->submit_episode(req);
+  ASSERT_EQ(first.status, 500) << first.body.dump();
+  ASSERT_EQ(second.status, 201) << second.body.dump();
+  const auto reserved =
+      t.h.registry->signing_reservation(registry::SigningKind::attestation, csv_hash(walk_csv(70)).view()).value();
+  ASSERT_TRUE(reserved.has_value());
+  EXPECT_EQ(second.body["digest"], reserved->digest.hex());
+  EXPECT_EQ(second.body["typedData"]["message"]["timestamp"], kNow);
+}
+
 // A different digest already reserved for this episodeHash: refused before the key is used.
 TEST(PipelineAccept, ConflictingReservationIsRefusedBeforeSigning) {
   PipelineHarness h;

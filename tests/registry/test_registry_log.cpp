@@ -96,6 +96,23 @@ TEST_F(LogTest, DuplicateReturnsStoredAttestationAndRecordsNothing) {
   EXPECT_EQ(reg->capacity(contributor, kTge + 1000).value().used, 1u);
 }
 
+// Find-or-reserve is one step: the first reservation (with its message) is what every later call gets,
+// whatever digest, timestamp and message that call brings.
+TEST_F(LogTest, FindOrReserveReturnsTheFirstReservationWithItsMessage) {
+  const Bytes32 subject = keccak256(std::string_view("an episode"));
+  const Bytes32 mine = keccak256(std::string_view("mine")), theirs = keccak256(std::string_view("theirs"));
+  const auto first =
+      reg->find_or_reserve_signing(SigningKind::attestation, subject.view(), mine, kTge + 1, "{\"n\":0.25}").value();
+  EXPECT_TRUE(first.fresh);
+  const auto second =
+      reg->find_or_reserve_signing(SigningKind::attestation, subject.view(), theirs, kTge + 9, "{\"n\":0.5}").value();
+  EXPECT_FALSE(second.fresh);
+  EXPECT_EQ(second.digest, mine);
+  EXPECT_EQ(second.timestamp, kTge + 1);
+  EXPECT_EQ(second.message, "{\"n\":0.25}");
+  EXPECT_EQ(reg->signing_reservation(SigningKind::attestation, subject.view()).value()->message, "{\"n\":0.25}");
+}
+
 TEST_F(LogTest, SigningRecordRefusesSecondDigestAndAcceptanceLeavesNoTrace) {
   const auto req = make_request(7, oracle, cfg.domain, contributor, kTge + 1000);
   const ByteView subject = req.attestation.episode_hash.view();

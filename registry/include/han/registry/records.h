@@ -110,6 +110,10 @@ struct SigningReservation {
   Bytes32 digest;
   std::uint64_t timestamp = 0;        ///< the signed message's timestamp: a retry rebuilds the same digest
   std::vector<Signature> signatures;  ///< empty until the signatures were recorded
+  /// What the caller kept with the reservation to rebuild the same signed message on a retry (the
+  /// gateway: the attestation and the inputs it was derived from); empty for checkpoints and for
+  /// reservations made before schema 4.
+  std::string message;
   bool fresh = false;                 ///< this call made the reservation
 };
 

@@ -82,6 +82,11 @@ class Registry {
   /// a different digest is `signing_conflict` and nothing may be signed.
   Result<SigningReservation> reserve_signing(SigningKind kind, ByteView subject, const Bytes32& digest,
                                              std::uint64_t timestamp);
+  /// One transaction, so instances sharing the database agree: the existing reservation for (kind,
+  /// subject), whatever its digest (fresh = false), else a new one of `digest`, `timestamp` and `message`
+  /// (fresh = true). The caller rebuilds its message from an existing one before anything is signed.
+  Result<SigningReservation> find_or_reserve_signing(SigningKind kind, ByteView subject, const Bytes32& digest,
+                                                     std::uint64_t timestamp, const std::string& message);
   /// The reservation for (kind, subject), if any (a retry reuses its timestamp).
   Result<std::optional<SigningReservation>> signing_reservation(SigningKind kind, ByteView subject) const;
   /// Records `digest` for (kind, subject) before the signatures may leave. The same digest again returns
