@@ -9,7 +9,8 @@ int status_for(const Error& e) {
   static const std::map<std::string, int> kStatus = {
       {"invalid_submission_signature", 401}, {"device_not_bound", 403},  {"device_contributor_mismatch", 403},
       {"captured_in_future", 403},           {"capture_too_old", 403},   {"not_found", 404},
-      {"signing_conflict", 409},             {"reservation_differs", 409}, {"db_busy", 503},           {"rejected", 422},
+      {"signing_conflict", 409},             {"db_busy", 503},           {"rejected", 422},
+      {"reservation_differs", 409},
       // registry: the ledgers, devices, keys and the log (the HTTP endpoints besides episodes)
       {"unauthorized", 401},                 {"invalid_binding_signature", 401},     {"claims_disabled", 403},
       {"device_already_bound", 409},         {"lock_exists", 409},       {"no_lock", 409},

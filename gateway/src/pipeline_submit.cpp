@@ -204,7 +204,8 @@ Result<eip712::MotionAttestation> reserved_attestation(const Pipeline::Impl& p, 
       !doc.contains("novelty") || !(doc["novelty"].is_null() || doc["novelty"].is_number()))
     return make_error("reservation_unreadable", "the signing reservation's message cannot be read", "digest");
   auto att = eip712::motion_attestation_from_typed_data(doc["typedData"], p.domain());
-  if (!att) return make_error("reservation_unreadable", "the signing reservation's message: " + att.error().detail, "digest");
+  if (!att)
+    return make_error("reservation_unreadable", "the signing reservation's message: " + att.error().detail, "digest");
   if (att->contributor != a.request.contributor)
     return make_error("reservation_differs",
                       "this episode's attestation was reserved for contributor " + att->contributor.checksummed(),

@@ -153,7 +153,8 @@ TEST(PipelineAccept, RetryForAnotherContributorIsRefusedNamingIt) {
 // reservation, then (its clock read for the timestamp) the first instance handles the same episode.
 struct TwoInstances {
   PipelineHarness h;
-  std::shared_ptr<registry::Registry> registry2 = registry::Registry::open(h.dir.file("r.db"), h.config.registry).value();
+  std::shared_ptr<registry::Registry> registry2 =
+      registry::Registry::open(h.dir.file("r.db"), h.config.registry).value();
   int clock_reads = 0;
   std::function<void()> meanwhile;
   std::unique_ptr<Pipeline> second =
