@@ -170,8 +170,8 @@ paths:
         "401": {$ref: "#/components/responses/Error"}
         "403": {$ref: "#/components/responses/Error"}
         "409":
-          description: "reservation_differs (field contributor or task: this episodeHash was reserved for
-            another), signing_conflict (a reservation from before schema 4 that no longer matches)"
+          description: "reservation_differs (field contributor, task, scores or diversity: this episodeHash was
+            reserved with another), signing_conflict (a reservation from before schema 4 that no longer matches)"
           content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
         "413": {$ref: "#/components/responses/Error"}
         "422":

@@ -185,17 +185,29 @@ Result<std::vector<Signature>> sign_attestation(const Pipeline::Impl& p, const A
 }
 
 // What a reservation keeps so that a retry (or another instance) signs the same message again: the
-// attestation as typed data, and the novelty and Q it was derived from (both vary with the corpus).
+// attestation as typed data, the novelty and Q it was derived from (both vary with the corpus), and the
+// request's scores and diversity (what the co-signers derive Q and the weight from).
 std::string reservation_message(const Pipeline::Impl& p, const eip712::MotionAttestation& att, const Assessed& a) {
   return json{{"typedData", eip712::to_typed_data(att, p.domain())},
               {"quality", a.quality},
-              {"novelty", a.novelty ? json(*a.novelty) : json(nullptr)}}
+              {"novelty", a.novelty ? json(*a.novelty) : json(nullptr)},
+              {"scores", a.request.scores},
+              {"diversity", a.request.diversity}}
       .dump();
 }
 
+// A request that is not the one reserved, in a field the signed message or the record rests on: its name.
+std::optional<std::string> differing_field(const eip712::MotionAttestation& att, const json& doc, const Assessed& a) {
+  if (att.contributor != a.request.contributor) return "contributor";
+  if (att.task_id != eip712::task_id(a.request.task)) return "task";
+  if (doc.value("scores", json()) != json(a.request.scores)) return "scores";
+  if (doc.value("diversity", json()) != json(a.request.diversity)) return "diversity";
+  return std::nullopt;
+}
+
 // The attestation an earlier reservation was made for, its novelty and Q put back into `a`. A request for
-// another contributor or task is refused naming the field; a reservation from before schema 4 kept only
-// its timestamp, so the rest is derived again (and may differ: signing_conflict).
+// another contributor, task, scores or diversity is refused naming the field; a reservation from before
+// schema 4 kept only its timestamp, so the rest is derived again (and may differ: signing_conflict).
 Result<eip712::MotionAttestation> reserved_attestation(const Pipeline::Impl& p, Assessed& a,
                                                        const registry::SigningReservation& r) {
   if (r.message.empty()) return attestation_of(a, r.timestamp);
@@ -206,12 +218,9 @@ Result<eip712::MotionAttestation> reserved_attestation(const Pipeline::Impl& p, 
   auto att = eip712::motion_attestation_from_typed_data(doc["typedData"], p.domain());
   if (!att)
     return make_error("reservation_unreadable", "the signing reservation's message: " + att.error().detail, "digest");
-  if (att->contributor != a.request.contributor)
-    return make_error("reservation_differs",
-                      "this episode's attestation was reserved for contributor " + att->contributor.checksummed(),
-                      "contributor");
-  if (att->task_id != eip712::task_id(a.request.task))
-    return make_error("reservation_differs", "this episode's attestation was reserved for another task", "task");
+  if (auto field = differing_field(*att, doc, a))
+    return make_error("reservation_differs", "this episode's attestation was reserved with another " + *field,
+                      *field);
   a.quality = doc["quality"].get<double>();
   a.novelty = doc["novelty"].is_null() ? std::nullopt : std::optional<double>(doc["novelty"].get<double>());
   return *att;

@@ -133,12 +133,18 @@ TEST(PipelineAccept, RetryAfterTheCorpusChangedSignsTheReservedAttestation) {
   EXPECT_EQ(e[0].novelty, e[1].novelty);
 }
 
-// Another contributor's request for an episode reserved for this one: 409 naming the field.
-TEST(PipelineAccept, RetryForAnotherContributorIsRefusedNamingIt) {
+// A retry with other scores, or another contributor's request, for an episode reserved: 409 naming the field.
+TEST(PipelineAccept, RetryThatIsNotTheReservedRequestIsRefusedNamingTheField) {
   PipelineHarness h;
   const std::string csv = walk_csv(68);
   auto keyless = h.make_pipeline(OracleSigner::from_keys({}));
   ASSERT_EQ(keyless->submit_episode(h.request(csv)).status, 500);
+  json higher = h.request(csv);
+  higher["scores"]["V1"] = 1.0;
+  const Answer rescored = h.pipeline->submit_episode(higher);
+  EXPECT_EQ(rescored.status, 409) << rescored.body.dump();
+  EXPECT_EQ(rescored.body["error"], "reservation_differs");
+  EXPECT_EQ(rescored.body["field"], "scores");
   h.contributor = key_from_seed("another contributor");
   const PrivateKey dev = key_from_seed("another device");
   h.bind(dev, h.contributor);
