@@ -27,7 +27,7 @@ Status check_quality(const QualityConfig& q) {
   // Finite too (TOML has inf): alpha = inf gives N = NaN for an exact duplicate, gain = inf a NaN factor at
   // diversity 0, and the registry refuses to store a non-finite Q, N or factor.
   auto finite_at_least = [](double x, double lo) { return std::isfinite(x) && x >= lo; };
-  if (!finite_at_least(q.novelty_alpha, 0) || q.novelty_alpha == 0)
+  if (!(std::isfinite(q.novelty_alpha) && q.novelty_alpha > 0))
     return invalid_config("quality.novelty_alpha", "must be positive and finite");
   for (const auto& [task, w] : q.task_weights) {
     if (!finite_at_least(w, 0)) return invalid_config("quality.task_weights." + task, "must be finite, ≥ 0");

@@ -118,10 +118,8 @@ Result<registry::Registry::StoredBinding> forwarded_binding(const Pipeline::Impl
   if (!binding) return make_error(binding.error().code, binding.error().detail, "deviceBinding.typedData." + binding.error().field);
   auto sig = Signature::from_hex(doc.contains("signature") && doc["signature"].is_string() ? doc["signature"].get<std::string>() : "");
   if (!sig) return make_error("invalid_signature", "deviceBinding.signature: " + sig.error().detail, "deviceBinding.signature");
-  auto signer = recover_signer(eip712::digest(*binding, p.domain()), *sig);
-  if (!signer || *signer != binding->contributor)
-    return make_error("invalid_binding_signature", "the device binding is not signed by its contributor",
-                      "deviceBinding.signature");
+  if (auto s = registry::check_binding_signature(*binding, *sig, p.domain()); !s)
+    return make_error(s.error().code, s.error().detail, "deviceBinding.signature");
   return registry::Registry::StoredBinding{*binding, *sig};
 }
 

@@ -5,14 +5,20 @@
 
 namespace han::registry {
 
-Status Registry::bind_device(const eip712::DeviceBinding& b, const Signature& signature) {
-  if (b.device.is_zero()) return make_error("invalid_device", "device address is zero", "device");
-  if (b.contributor.is_zero()) return make_error("invalid_contributor", "contributor is zero", "contributor");
-  auto signer = recover_signer(eip712::digest(b, impl_->config.domain), signature);
+Status check_binding_signature(const eip712::DeviceBinding& b, const Signature& signature,
+                               const eip712::Domain& domain) {
+  auto signer = recover_signer(eip712::digest(b, domain), signature);
   if (!signer) return make_error("invalid_binding_signature", signer.error().detail, "signature");
   if (*signer != b.contributor) {
     return make_error("invalid_binding_signature", "binding is not signed by the contributor", "signature");
   }
+  return ok_status();
+}
+
+Status Registry::bind_device(const eip712::DeviceBinding& b, const Signature& signature) {
+  if (b.device.is_zero()) return make_error("invalid_device", "device address is zero", "device");
+  if (b.contributor.is_zero()) return make_error("invalid_contributor", "contributor is zero", "contributor");
+  if (auto s = check_binding_signature(b, signature, impl_->config.domain); !s) return s;
   return impl_->write([&](sql::Db& db) -> Status {
     auto& st = db.q("SELECT contributor, bound_at, signature FROM devices WHERE device = ?1", b.device);
     if (st.step()) {

@@ -38,6 +38,12 @@ struct InclusionProof {
 /// sign checks it first, so that nothing is signed that cannot be stored.
 Status check_scores(double quality, const std::optional<double>& novelty, const WeightFactors& weight);
 
+/// The contributor's signature over a DeviceBinding under `domain`: `invalid_binding_signature` (field
+/// signature) unless it recovers to binding.contributor. bind_device checks it; a co-signer checks a
+/// forwarded binding with it before trusting it.
+Status check_binding_signature(const eip712::DeviceBinding& binding, const Signature& signature,
+                               const eip712::Domain& domain);
+
 /// The most entries one log_entries call returns (2 MiB of digests).
 inline constexpr std::uint64_t kMaxLogEntries = 65536;
 
