@@ -22,7 +22,7 @@ void register_crypto_commands(CLI::App& app);
 void register_log_commands(CLI::App& app);
 /// eval: the gate on a folder of motions (cli_eval.cpp).
 void register_eval_commands(CLI::App& app);
-/// hash-motion (cli_motion.cpp).
+/// hash-motion, segment (cli_motion.cpp).
 void register_motion_commands(CLI::App& app);
 /// validate (cli_validate.cpp).
 void register_validate_commands(CLI::App& app);

@@ -38,6 +38,19 @@ TEST(EvalWindows, ConsecutiveWindowsShareTheBoundaryFrameAndKeepAHalfRemainder) 
   EXPECT_EQ(cut_windows(frames(8, 10), 0).front().second.frames.size(), 8u);
 }
 
+// Segments to submit lose no frame: a remainder under half a window joins the last segment.
+TEST(EvalWindows, JoinedRemainderKeepsEveryFrame) {
+  const auto w = cut_windows(frames(34, 10), 1.0, ShortRemainder::join);  // 33 intervals: 10, 10, 13
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_EQ(w[2].first, 2.0);
+  EXPECT_EQ(w[2].second.frames.size(), 14u);
+  EXPECT_EQ(w[2].second.frames.back().root_pos[0], 33.0);
+  const auto half = cut_windows(frames(36, 10), 1.0, ShortRemainder::join);  // a half remainder stays apart
+  ASSERT_EQ(half.size(), 4u);
+  EXPECT_EQ(half[3].second.frames.size(), 6u);
+  EXPECT_EQ(cut_windows(frames(8, 10), 1.0, ShortRemainder::join).size(), 1u);
+}
+
 TEST(EvalLabels, ParsesAndRefusesBadLines) {
   auto l = parse_eval_labels("name,label\nwalk,feasible\r\nfloat,infeasible\n\n");
   ASSERT_TRUE(l.ok());

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_run.h"
 #include "han/validator/motion_io.h"
 #include "test_motion_util.h"
@@ -86,6 +88,51 @@ TEST_F(HashMotionCli, FpsAndPathsThatCannotBeAMotion) {
     EXPECT_NE(r.code, 0) << name;
     EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
   }
+}
+
+// hanctl segment: consecutive segments sharing their boundary frame, no frame lost, each file's hash the
+// one printed; longer than the gateway's 600-s reading limit; never over an earlier cut.
+class SegmentCli : public han::test::ScratchDirTest {
+ protected:
+  CliRun run(const std::string& args) { return han::test::run_cli(HANCTL, "segment " + args, dir_); }
+};
+
+TEST_F(SegmentCli, CutsALongEpisodeIntoSegmentsThatLoseNoFrame) {
+  MotionLimits long_enough;
+  long_enough.max_duration_s = 1000;
+  const Motion m = validate_motion(testing::synthetic_motion(7300, 29, 10), long_enough).value();  // 729.9 s
+  const fs::path csv = dir_ / "long.csv";
+  std::ofstream(csv) << write_motion_csv(m);
+  const CliRun r = run(csv.string() + " --fps 10 --seconds 300 --out " + (dir_ / "seg").string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = nlohmann::json::parse(r.out);
+  ASSERT_EQ(rows.size(), 2u);  // 300 s, then 429.9 s: the 129.9-s remainder joins the last segment
+  std::size_t next = 0;
+  for (const auto& row : rows) {
+    const Motion seg = read_motion_file(row["file"].get<std::string>(), std::nullopt, 10.0, long_enough).value();
+    EXPECT_EQ(row["episode_hash"], episode_hash(seg).hex());
+    EXPECT_EQ(row["start_s"].get<double>(), static_cast<double>(next) / 10);
+    EXPECT_EQ(seg.frames.front().root_pos, m.frames[next].root_pos);
+    next += seg.frames.size() - 1;  // the next segment starts on this one's last frame
+  }
+  EXPECT_EQ(next, m.frames.size() - 1);
+  EXPECT_EQ(rows[1]["file"].get<std::string>(), (dir_ / "seg" / "long_001.csv").string());
+  const CliRun again = run(csv.string() + " --fps 10 --seconds 300 --out " + (dir_ / "seg").string());
+  EXPECT_NE(again.code, 0);
+  EXPECT_NE(again.err.find("exists"), std::string::npos) << again.err;
+}
+
+TEST_F(SegmentCli, RefusesALengthOrAMotionItCannotUse) {
+  const fs::path csv = dir_ / "m.csv";
+  std::ofstream(csv) << write_motion_csv(validate_motion(testing::synthetic_motion(50), {}).value());
+  for (const char* bad : {"0", "-5", "nan", "5000"}) {
+    const CliRun r = run(csv.string() + " --seconds " + bad + " --out " + (dir_ / "o").string());
+    EXPECT_NE(r.code, 0) << bad;
+  }
+  const CliRun missing = run((dir_ / "none.csv").string() + " --out " + (dir_ / "o").string());
+  EXPECT_NE(missing.code, 0);
+  EXPECT_NE(missing.err.find("motion_io_error"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "m_000.csv"));
 }
 
 }  // namespace

@@ -63,7 +63,7 @@ std::vector<fs::path> motion_files(const fs::path& dir, std::error_code& ec) {
 
 }  // namespace
 
-std::vector<std::pair<double, Motion>> cut_windows(const Motion& m, double window_s) {
+std::vector<std::pair<double, Motion>> cut_windows(const Motion& m, double window_s, ShortRemainder remainder) {
   std::vector<std::pair<double, Motion>> out;
   const auto per = static_cast<std::size_t>(std::llround(window_s * m.fps));  // frame intervals per window
   const std::size_t intervals = m.frames.empty() ? 0 : m.frames.size() - 1;
@@ -72,9 +72,10 @@ std::vector<std::pair<double, Motion>> cut_windows(const Motion& m, double windo
     return out;
   }
   // Consecutive windows share their boundary frame; a remainder of at least half a window is kept.
-  for (std::size_t first = 0; first < intervals; first += per) {
-    const std::size_t last = std::min(first + per, intervals);
+  for (std::size_t first = 0, last = 0; first < intervals; first = last) {
+    last = std::min(first + per, intervals);
     if (2 * (last - first) < per) break;
+    if (remainder == ShortRemainder::join && 2 * (intervals - last) < per) last = intervals;
     Motion w;
     w.fps = m.fps;
     w.joint_count = m.joint_count;

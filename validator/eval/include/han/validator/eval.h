@@ -46,10 +46,16 @@ Result<std::vector<EvalCase>> load_eval_cases(const std::string& dir, const Robo
 /// The cases of one motion file (a file that cannot be read is one case with its input_error).
 std::vector<EvalCase> load_eval_file(const std::string& path, const Robot& robot, const EvalLoadOptions& options);
 
+/// What cut_windows does with a remainder shorter than half a window: drop it (evaluation, where every
+/// window should be about one length) or join it to the last window (cutting an episode into segments to
+/// submit, where no frame may be lost; the last segment is then up to 1.5 windows long).
+enum class ShortRemainder { drop, join };
+
 /// Consecutive windows of `window_s` with their start times; neighbours share their boundary frame; a
-/// shorter remainder is kept when it is at least half a window; a motion no longer than one window is
-/// returned whole.
-std::vector<std::pair<double, Motion>> cut_windows(const Motion& m, double window_s);
+/// shorter remainder is kept when it is at least half a window (else dropped or joined, `remainder`); a
+/// motion no longer than one window is returned whole.
+std::vector<std::pair<double, Motion>> cut_windows(const Motion& m, double window_s,
+                                                   ShortRemainder remainder = ShortRemainder::drop);
 
 /// Reads `name,feasible|infeasible` lines (a header line `name,label` is allowed). Fails with
 /// `eval_labels_invalid` naming the line.
