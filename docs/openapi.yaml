@@ -8,6 +8,8 @@ info:
     Every error is `{error, detail, field}`; 429/503 carry `Retry-After`. Authenticated endpoints take
     `Authorization: Bearer <API key>` (`hanctl apikey create --data-dir DIR --role ROLE`); an `admin` key
     passes every role check. The log, attestations, checkpoints and validator info are public.
+    A key over its rate limit is answered 429 `rate_limited` from the request's header, before the body is
+    read (each request of a key costs one token; a refused body still to come closes the connection).
 servers:
   - url: http://127.0.0.1:8740
 components:
@@ -153,7 +155,7 @@ components:
       description: "an error {error, detail, field}"
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Overload:
-      description: "429 (this key's rate or queue share) / 503 (queue full, shutting down)"
+      description: "429 (this key's rate, checked before the body is read, or its queue share) / 503 (queue full, shutting down)"
       headers: {Retry-After: {$ref: "#/components/headers/RetryAfter"}}
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
 paths:

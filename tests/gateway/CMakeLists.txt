@@ -13,6 +13,8 @@ add_dependencies(hanctl_zoo_tests hanctl)
 # --- HTTP server (g-http) ---
 # The transport in-process on a real socket with a real registry (episode work: a controllable backend).
 han_add_gtest(http_server_tests SOURCES test_http_server.cpp LIBS han::gateway_http Boost::headers LABELS fast)
+# core.h (internal): the dispatcher without a socket, as the fuzz target drives it.
+target_include_directories(http_server_tests PRIVATE ${CMAKE_SOURCE_DIR}/gateway/src/http)
 han_compiles_asio(http_server_tests)
 # The accept loop out of descriptors (a forked child server under a low RLIMIT_NOFILE): its own program, so
 # that it forks before any thread exists.

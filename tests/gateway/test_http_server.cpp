@@ -13,6 +13,7 @@
 
 #include "han/eip712/hash.h"
 #include "han/eip712/oracle_types.h"
+#include "core.h"  // gateway/src/http: Dispatcher::dispatch without a socket, as the fuzz target drives it
 #include "han/gateway/http/server.h"
 #include "http_client.h"
 
@@ -350,6 +351,49 @@ TEST_F(HttpServerTest, RateLimitPerKey) {
   expect_error(limited, 429, "rate_limited", "");
   EXPECT_GE(std::stoi(limited.headers.at("Retry-After")), 1);
   EXPECT_EQ(c.get(path, {{"Authorization", std::string("Bearer ") + kIndexer}}).status, 200);  // another key
+}
+
+// Over its rate, a key's request is refused from its header: the server never reads the body.
+TEST_F(HttpServerTest, RateLimitIsCheckedBeforeTheBodyIsRead) {
+  config_.max_body_bytes = 8u << 20;
+  config_.rate_per_s = 0.001;
+  config_.rate_burst = 1;
+  start();
+  expect_error(client().post("/v1/devices", "{}", kIngest), 400, "missing_field", "typedData");  // the one token
+  // Headers announcing ~8 MB and no body: 429 at once (when the limiter ran after the body read, the server
+  // waited for the body until the read deadline, then closed without an answer).
+  const HttpReply limited = client().raw("POST /v1/devices HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                                         "Content-Length: 8000000\r\nAuthorization: Bearer " + std::string(kIngest) +
+                                         "\r\n\r\n");
+  ASSERT_EQ(limited.status, 429) << "no answer before the read deadline";
+  expect_error(limited, 429, "rate_limited", "");
+  EXPECT_GE(std::stoi(limited.headers.at("Retry-After")), 1);
+  EXPECT_FALSE(limited.keep_alive);  // the unread body would be taken for the next request
+  EXPECT_NE(client().get("/metrics").body.find("han_overload_refusals_total{reason=\"rate_limited\"} 1\n"),
+            std::string::npos);
+}
+
+// The socket-less path (Dispatcher::dispatch, what the fuzz target drives) charges a request one token too.
+TEST_F(HttpServerTest, DispatchChargesOneTokenPerRequest) {
+  config_.rate_per_s = 0.001;
+  config_.rate_burst = 2;
+  ServerDeps deps;
+  deps.config = config_;
+  deps.registry = reg_.get();
+  deps.clock = [] { return kNow; };
+  Core core(std::move(deps));
+  const std::string get = "GET /v1/vehan/0x00000000000000000000000000000000000000b1 HTTP/1.1\r\nHost: x\r\n"
+                          "Authorization: Bearer " + std::string(kAuditor) + "\r\n\r\n";
+  for (int i = 0; i < 2; ++i) {
+    const auto ok = http::exchange(core, get);  // not std::exchange (found by ADL)
+    ASSERT_TRUE(ok.answer);
+    EXPECT_EQ(ok.answer->status, 200) << "request " << i << ": " << ok.answer->body.dump();
+  }
+  const auto limited = http::exchange(core, get);  // not std::exchange (found by ADL)
+  ASSERT_TRUE(limited.answer);
+  EXPECT_EQ(limited.answer->status, 429);
+  EXPECT_EQ(limited.answer->body.value("error", ""), "rate_limited");
+  EXPECT_NE(core.metrics.text().find("han_overload_refusals_total{reason=\"rate_limited\"} 1\n"), std::string::npos);
 }
 
 // Signing a checkpoint may wait on every co-signer of a quorum (quorum.timeout_ms): it runs on a worker,

@@ -66,11 +66,20 @@ Answer Dispatcher::run(const Route& route, const Request& req) const {
   }
 }
 
-Dispatcher::Admitted Dispatcher::admit(Request& req) const {
+// In admission, before the body is read: a key over its rate costs the server a header, not a body.
+std::optional<Answer> Dispatcher::rate_limit(const Request& req) {
+  if (req.client_id.empty()) return std::nullopt;  // a public route: no key to count by
+  const auto wait = limiter_.take(req.client_id);
+  if (!wait) return std::nullopt;
+  return refuse(429, "rate_limited", "too many requests for this API key", *wait);
+}
+
+Dispatcher::Admitted Dispatcher::admit(Request& req) {
   auto matched = router_.match(req);
   if (auto* a = std::get_if<Answer>(&matched)) return {nullptr, std::move(*a)};
   const Route* route = std::get<const Route*>(matched);
-  return {route, authorize(*route, req)};
+  if (auto refusal = authorize(*route, req)) return {route, std::move(refusal)};
+  return {route, rate_limit(req)};
 }
 
 void Dispatcher::dispatch(Request req, Done done) {
@@ -80,11 +89,6 @@ void Dispatcher::dispatch(Request req, Done done) {
 }
 
 void Dispatcher::run_admitted(const Route& route, Request req, Done done) {
-  if (!req.client_id.empty()) {
-    if (auto wait = limiter_.take(req.client_id)) {
-      return done(*refuse(429, "rate_limited", "too many requests for this API key", *wait), &route);
-    }
-  }
   if (!route.pooled) return done(run(route, req), &route);
   if (draining_) return done(*refuse(503, "shutting_down", "the gateway is shutting down", 5), &route);
 

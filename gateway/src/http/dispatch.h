@@ -24,18 +24,20 @@ class Dispatcher {
   /// Calls `done` exactly once: on this thread, or on a worker for pooled routes.
   void dispatch(Request req, Done done);
 
-  /// Route and authorize (`req` without its body: the session asks before it reads one): the route and
-  /// `req` filled (params, role, client id), or the 401/403/404/405 answer (with the route when known).
+  /// Route, authorize and take the key's rate-limit token (`req` without its body: the session asks before
+  /// it reads one): the route and `req` filled (params, role, client id), or the 401/403/404/405/429 answer
+  /// (with the route when known).
   struct Admitted {
     const Route* route = nullptr;
     std::optional<Answer> refusal;
   };
-  Admitted admit(Request& req) const;
-  /// dispatch() after admit() let `req` through `route`: rate limit, then run inline or on the pool.
+  Admitted admit(Request& req);
+  /// dispatch() after admit() let `req` through `route`: run inline or on the pool.
   void run_admitted(const Route& route, Request req, Done done);
 
  private:
   std::optional<Answer> authorize(const Route& route, Request& req) const;
+  std::optional<Answer> rate_limit(const Request& req);
   std::optional<Answer> refuse(int status, const std::string& reason, const std::string& detail, unsigned retry_s);
   Answer run(const Route& route, const Request& req) const;
 

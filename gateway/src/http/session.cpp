@@ -36,8 +36,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void start() { net::dispatch(stream_.get_executor(), beast::bind_front_handler(&Session::read, shared_from_this())); }
 
  private:
-  // The header first (one deadline for header and body together): the route and the key are checked
-  // before a byte of the body is read, so an unauthenticated client cannot make the server hold 8 MiB.
+  // The header first (one deadline for header and body together): the route, the key and its rate limit
+  // are checked before a byte of the body is read, so an unauthenticated or over-limit client cannot make
+  // the server read or hold 8 MiB.
   void read() {
     parser_.emplace();
     apply_limits(*parser_, ctx_.config);
@@ -57,7 +58,7 @@ class Session : public std::enable_shared_from_this<Session> {
     head_ = request_head(parser_->get(), remote_);
     auto admitted = ctx_.dispatcher.admit(head_);
     if (admitted.refusal) {
-      // 401/403/404/405 without reading the body; a connection whose body is still coming closes.
+      // 401/403/404/405/429 without reading the body; a connection whose body is still coming closes.
       body_unread_ = !parser_->is_done();
       keep_alive_ = !body_unread_ && parser_->get().keep_alive() && !ctx_.draining;
       version_ = parser_->get().version();

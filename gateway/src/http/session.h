@@ -1,6 +1,6 @@
 // One TCP connection: HTTP/1.1 keep-alive, header and body limits (431/413), a read deadline for slow
 // clients, and no read while an answer is pending (answers go out in request order). The header is read
-// and the request routed and authorized (404/405/401/403) before the body is read.
+// and the request routed, authorized and rate-limited (404/405/401/403/429) before the body is read.
 #pragma once
 
 #include <atomic>
