@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <condition_variable>
 #include <filesystem>
 #include <future>
@@ -112,6 +113,21 @@ class HttpServerTest : public ::testing::Test {
     EXPECT_EQ(j.value("error", ""), error) << r.body;
     EXPECT_EQ(j.value("field", "?"), field) << r.body;
     EXPECT_TRUE(j.contains("detail")) << r.body;
+  }
+
+  // Every byte the server sends for `bytes` until it closes: a raw read, so a body that should be absent
+  // cannot hide behind a parser that knows a HEAD answer has none.
+  std::string wire(const std::string& bytes) {
+    boost::asio::io_context ioc;
+    boost::beast::tcp_stream s(ioc);
+    s.connect(boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), server_->port()));
+    boost::asio::write(s.socket(), boost::asio::buffer(bytes));
+    std::string got;
+    std::array<char, 4096> buf{};
+    boost::beast::error_code ec;
+    s.expires_after(std::chrono::seconds(20));
+    while (!ec) got.append(buf.data(), s.read_some(boost::asio::buffer(buf), ec));
+    return got;
   }
 
   std::filesystem::path dir_;
@@ -394,6 +410,51 @@ TEST_F(HttpServerTest, DispatchChargesOneTokenPerRequest) {
   EXPECT_EQ(limited.answer->status, 429);
   EXPECT_EQ(limited.answer->body.value("error", ""), "rate_limited");
   EXPECT_NE(core.metrics.text().find("han_overload_refusals_total{reason=\"rate_limited\"} 1\n"), std::string::npos);
+}
+
+// HEAD is GET without the body (RFC 9110 §9.3.2): the same status and headers, Content-Length that of the
+// GET body, and not one byte after the header, so a pipelined request after it is read correctly.
+TEST_F(HttpServerTest, HeadAnswersTheGetHeadersWithoutABody) {
+  start();
+  const std::string vehan = "/v1/vehan/0x00000000000000000000000000000000000000b1";
+  struct Read {
+    std::string path, key;
+  };
+  for (const Read& r : {Read{"/healthz", ""}, Read{"/v1/log/entries", ""}, Read{vehan, kAuditor}}) {
+    const std::string auth = r.key.empty() ? "" : "Bearer " + r.key;
+    const HttpReply got = client().get(r.path, auth.empty() ? std::map<std::string, std::string>{}
+                                                            : std::map<std::string, std::string>{{"Authorization", auth}});
+    ASSERT_EQ(got.status, 200) << r.path << ": " << got.body;
+    const std::string head = "HTTP/1.1 200 OK\r\n";
+    const std::string bytes = wire("HEAD " + r.path + " HTTP/1.1\r\nHost: x\r\n" +
+                                   (auth.empty() ? "" : "Authorization: " + auth + "\r\n") + "\r\n" +
+                                   "GET /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+    ASSERT_EQ(bytes.rfind(head, 0), 0u) << r.path << ": " << bytes;
+    const std::size_t end = bytes.find("\r\n\r\n");
+    ASSERT_NE(end, std::string::npos) << bytes;
+    const std::string header = bytes.substr(0, end + 2);
+    EXPECT_NE(header.find("Content-Type: application/json\r\n"), std::string::npos) << header;
+    EXPECT_NE(header.find("Content-Length: " + std::to_string(got.body.size()) + "\r\n"), std::string::npos)
+        << r.path << ": " << header;
+    // Right after the HEAD answer's blank line comes the pipelined GET's answer: no body in between.
+    EXPECT_EQ(bytes.compare(end + 4, head.size(), head), 0) << r.path << ": " << bytes;
+  }
+  // Refusals to a HEAD have no body either; HEAD on a POST-only path is 405 like any other method.
+  for (const auto& [path, status] : std::vector<std::pair<std::string, std::string>>{
+           {"/v1/nothing", "404"}, {"/v1/devices", "405"}, {vehan, "401"}}) {
+    const std::string bytes = wire("HEAD " + path + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+    EXPECT_EQ(bytes.rfind("HTTP/1.1 " + status + " ", 0), 0u) << path << ": " << bytes;
+    EXPECT_EQ(bytes.find("\r\n\r\n"), bytes.size() - 4) << path << ": " << bytes;
+  }
+  // A 405 names HEAD among the methods of a path with a GET route.
+  const HttpReply other = client().request("DELETE", "/v1/log/checkpoint");
+  expect_error(other, 405, "method_not_allowed", "method");
+  EXPECT_NE(other.json().value("detail", "").find("allowed: GET, HEAD, POST"), std::string::npos) << other.body;
+  const std::string m = client().get("/metrics").body;
+  EXPECT_NE(m.find("han_http_requests_total{method=\"HEAD\",route=\"/healthz\",status=\"200\"} 1\n"),
+            std::string::npos) << m;
+  EXPECT_NE(m.find("han_http_requests_total{method=\"HEAD\",route=\"unmatched\",status=\"405\"} 1\n"),
+            std::string::npos) << m;
 }
 
 // Signing a checkpoint may wait on every co-signer of a quorum (quorum.timeout_ms): it runs on a worker,

@@ -39,10 +39,11 @@ std::optional<double> metric(const nlohmann::json& body, const char* key, double
   return v->get<double>() / scale;
 }
 
-// The method label: the verbs the API routes, every other token (Beast accepts any) one "other", so that
-// a client cannot mint series ("-" is a request that could not be parsed).
+// The method label: the verbs the API serves, every other token (Beast accepts any) one "other", so that
+// a client cannot mint series ("-" is a request that could not be parsed). HEAD is served (by the GET
+// routes), so it is its own label: probes that send HEAD stay apart from the junk methods that are all 405.
 const std::string& method_label(const std::string& method) {
-  static const std::string kKnown[] = {"GET", "POST", "-"};
+  static const std::string kKnown[] = {"GET", "HEAD", "POST", "-"};
   static const std::string kOther = "other";
   for (const auto& m : kKnown) {
     if (method == m) return m;

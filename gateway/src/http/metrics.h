@@ -1,6 +1,6 @@
 // GET /metrics: the Prometheus families the gateway exports (prometheus-cpp core, text format).
 // Labels are bounded: routes are patterns, never raw paths ("unmatched" for 404/405, "unparsed" for a
-// request that could not be read); methods are GET, POST or "other"; no key or address is ever a label.
+// request that could not be read); methods are GET, HEAD, POST or "other"; no key or address is ever a label.
 #pragma once
 
 #include <cstdint>

@@ -58,6 +58,11 @@ std::string percent_decode(std::string_view s) {
   return out;
 }
 
+// HEAD is GET without the body (RFC 9110 §9.3.2): a GET route serves it, and the session drops the body.
+bool serves(const Route& route, const std::string& method) {
+  return route.method == method || (method == "HEAD" && route.method == "GET");
+}
+
 }  // namespace
 
 void split_target(std::string_view target, Request& out) {
@@ -83,11 +88,12 @@ std::variant<const Route*, Answer> Router::match(Request& req) const {
   for (const auto& r : routes_) {
     std::map<std::string, std::string> params;
     if (!matches(r.pattern, req.path, params)) continue;
-    if (r.method == req.method) {
+    if (serves(r, req.method)) {
       req.params = std::move(params);
       return &r;
     }
     allowed.push_back(r.method);
+    if (r.method == "GET") allowed.push_back("HEAD");
   }
   if (allowed.empty()) return error_answer(404, "not_found", "no endpoint at " + req.path, "path");
   std::ostringstream list;

@@ -1,5 +1,6 @@
 // Routes: method + path pattern (`{name}` segments capture) → handler, with the roles it needs and
-// whether it runs on the validator pool. Unknown paths are 404, known paths with another method 405.
+// whether it runs on the validator pool. Unknown paths are 404, known paths with another method 405; HEAD
+// is served by the path's GET route.
 #pragma once
 
 #include <functional>

@@ -130,6 +130,8 @@ class Session : public std::enable_shared_from_this<Session> {
     // Says when an idle connection will be dropped, so that clients do not reuse it just as it closes.
     if (keep_alive_) res_.set(bhttp::field::keep_alive, "timeout=" + std::to_string(std::max(1u, ctx_.config.read_timeout_ms / 1000)));
     res_.prepare_payload();
+    // HEAD: the header of the GET answer, its Content-Length included, and no body (RFC 9110 §9.3.2).
+    if (method == "HEAD") res_.body().clear();
     stream_.expires_after(std::chrono::milliseconds(ctx_.config.read_timeout_ms));  // a client that never reads
     bhttp::async_write(stream_, res_, beast::bind_front_handler(&Session::on_write, shared_from_this()));
   }
