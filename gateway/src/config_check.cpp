@@ -3,6 +3,7 @@
 
 #include "han/gateway/config.h"
 #include "han/registry/quorum.h"
+#include "han/registry/registry.h"
 
 namespace han::gateway {
 
@@ -78,6 +79,9 @@ Status check_quorum_config(const QuorumConfig& q) {
   }
   if (q.timeout_ms < 1) return invalid_config("quorum.timeout_ms", "must be ≥ 1");
   if (q.max_skew_s < 1 || q.max_skew_s > 3600) return invalid_config("quorum.max_skew_s", "must be in [1, 3600]");
+  // One page is one log read on the leader (registry::kMaxLogEntries) and fits the default body limit.
+  if (q.page_entries < 1 || q.page_entries > registry::kMaxLogEntries)
+    return invalid_config("quorum.page_entries", "must be in [1, " + std::to_string(registry::kMaxLogEntries) + "]");
   return ok_status();
 }
 

@@ -238,6 +238,7 @@ std::vector<Field> make_fields() {
       {"quorum", "cosigners", false, set_cosigners},
       plain("quorum", "timeout_ms", [](C& c) -> auto& { return c.quorum.timeout_ms; }),
       plain("quorum", "max_skew_s", [](C& c) -> auto& { return c.quorum.max_skew_s; }),
+      plain("quorum", "page_entries", [](C& c) -> auto& { return c.quorum.page_entries; }),
   };
   return f;
 }

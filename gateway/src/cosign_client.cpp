@@ -1,6 +1,7 @@
 #include "cosign_client.h"
 
 #include <algorithm>
+#include <chrono>
 #include <future>
 
 #include "han/chain/http_client.h"
@@ -27,8 +28,7 @@ std::string refusal_of(const std::string& url, const chain::HttpResponse& res) {
   return text;
 }
 
-// The leaf digests [start, end) as 0x-hex, read a bounded page at a time (the co-signer takes them in one
-// body: together with start they must reach the checkpoint's size).
+// The leaf digests [start, end) as 0x-hex: one page, read in bounded log reads.
 Result<json> entries_from(const registry::Registry& reg, std::uint64_t start, std::uint64_t end) {
   json out = json::array();
   while (start < end) {
@@ -41,10 +41,36 @@ Result<json> entries_from(const registry::Registry& reg, std::uint64_t start, st
   return out;
 }
 
+// The co-signer's number `key` in a refusal whose error is `code` (entries_missing → holds,
+// too_many_entries → limit), if it says one.
+std::optional<std::uint64_t> refusal_number(const json& refused, const std::string& code, const std::string& key) {
+  if (!refused.is_object() || refused.value("error", "") != code) return std::nullopt;
+  if (!refused.contains(key) || !refused[key].is_number_unsigned()) return std::nullopt;
+  return refused[key].get<std::uint64_t>();
+}
+
+// A refusal that says where to go on from: a co-signer holding fewer leaves than `start` (a restart, a new
+// node, a lost disk), or taking smaller pages than `page`. False: nothing to go on with.
+bool resume_point(const json& refused, std::uint64_t& start, std::uint64_t& page) {
+  if (auto holds = refusal_number(refused, "entries_missing", "holds"); holds && *holds < start) {
+    start = *holds;
+    return true;
+  }
+  if (auto limit = refusal_number(refused, "too_many_entries", "limit"); limit && *limit >= 1 && *limit < page) {
+    page = *limit;
+    return true;
+  }
+  return false;
+}
+
+// The router of a co-signer of the previous version, which has no /v1/cosign/entries.
+bool no_such_endpoint(const json& refused) { return refused.is_object() && refused.value("error", "") == "not_found"; }
+
 }  // namespace
 
-CosignClient::CosignClient(registry::OracleSet set, Address own, std::vector<Peer> peers, unsigned timeout_ms)
-    : set_(std::move(set)), own_(own), peers_(std::move(peers)), timeout_ms_(timeout_ms) {}
+CosignClient::CosignClient(registry::OracleSet set, Address own, std::vector<Peer> peers, unsigned timeout_ms,
+                           std::uint64_t page_entries)
+    : set_(std::move(set)), own_(own), peers_(std::move(peers)), timeout_ms_(timeout_ms), page_entries_(page_entries) {}
 
 Result<std::shared_ptr<CosignClient>> CosignClient::create(const QuorumConfig& q, const Address& own) {
   registry::OracleSet set{q.oracles, q.m};
@@ -60,11 +86,11 @@ Result<std::shared_ptr<CosignClient>> CosignClient::create(const QuorumConfig& q
     if (!key) return make_error(key.error().code, "quorum.cosigners key_file: " + key.error().detail, "quorum.cosigners");
     peers.push_back({c.url, std::string(key->view())});
   }
-  return std::shared_ptr<CosignClient>(new CosignClient(std::move(set), own, std::move(peers), q.timeout_ms));
+  return std::shared_ptr<CosignClient>(new CosignClient(std::move(set), own, std::move(peers), q.timeout_ms,
+                                                         std::max<std::uint64_t>(q.page_entries, 1)));
 }
 
-std::variant<Signature, std::string> CosignClient::ask(const Peer& peer, const std::string& path, const json& body,
-                                                       const Bytes32& digest, json* refusal_body) const {
+Result<chain::HttpResponse> CosignClient::post(const Peer& peer, const std::string& path, const json& body) const {
   auto url = chain::parse_http_url(peer.url);
   chain::HttpRequest req;
   req.method = "POST";
@@ -72,7 +98,12 @@ std::variant<Signature, std::string> CosignClient::ask(const Peer& peer, const s
   req.body = body.dump();
   req.bearer = peer.key;
   req.timeout = std::chrono::milliseconds(timeout_ms_);
-  auto res = chain::http_request(*url, req);
+  return chain::http_request(*url, req);
+}
+
+std::variant<Signature, std::string> CosignClient::ask(const Peer& peer, const std::string& path, const json& body,
+                                                       const Bytes32& digest, json* refusal_body) const {
+  auto res = post(peer, path, body);
   if (!res) return peer.url + ": unreachable (" + res.error().detail + ")";
   if (res->status != 200) {
     if (refusal_body) *refusal_body = json::parse(res->body, nullptr, false);
@@ -125,35 +156,98 @@ Collected CosignClient::attestation(const json& request, const json& device_bind
   return gather(digest, [&](const Peer& p) { return ask(p, "/v1/cosign/attestation", body, digest); });
 }
 
-// The entries from the size the co-signer is known to hold; when it holds fewer (a restart, a new node)
-// it answers entries_missing with its size and is asked once more from there.
+std::uint64_t CosignClient::known_size(const Peer& peer, std::uint64_t at_most) const {
+  std::lock_guard lock(mu_);
+  return std::min(known_size_[peer.url], at_most);
+}
+
+void CosignClient::remember_size(const Peer& peer, std::uint64_t size) const {
+  std::lock_guard lock(mu_);
+  known_size_[peer.url] = size;
+}
+
+// One page [start, start + page) with the consistency proof from its end to the checkpoint's size; the
+// size the co-signer then holds, or why not (`refused`: its JSON refusal).
+std::variant<std::uint64_t, std::string> CosignClient::push_page(const Peer& peer, const registry::StoredCheckpoint& c,
+                                                                 const json& typed_data, const registry::Registry& reg,
+                                                                 std::uint64_t start, std::uint64_t page,
+                                                                 json& refused) const {
+  const std::uint64_t end = start + page;
+  auto entries = entries_from(reg, start, end);
+  if (!entries) return peer.url + ": " + entries.error().detail;
+  auto proof = reg.consistency_proof(end, c.checkpoint.tree_size);
+  if (!proof) return peer.url + ": " + proof.error().detail;
+  json hashes = json::array();
+  for (const auto& h : *proof) hashes.push_back(h.hex());
+  const json body = {{"checkpoint", typed_data}, {"digest", c.digest.hex()}, {"start", start},
+                     {"entries", std::move(*entries)}, {"consistency", std::move(hashes)}};
+  auto res = post(peer, "/v1/cosign/entries", body);
+  if (!res) return peer.url + ": unreachable (" + res.error().detail + ")";
+  const json answer = json::parse(res->body, nullptr, false);
+  if (res->status != 200) {
+    refused = answer;
+    return refusal_of(peer.url, *res);
+  }
+  if (!answer.is_object() || !answer.contains("holds") || !answer["holds"].is_number_unsigned() ||
+      answer["holds"].get<std::uint64_t>() <= start)
+    return peer.url + ": a page answered without progress";
+  return std::min(answer["holds"].get<std::uint64_t>(), c.checkpoint.tree_size);
+}
+
+// The checkpoint with the entries [start, treeSize) in one body (at most a page, or a whole gap for a
+// co-signer of the previous version).
+std::variant<Signature, std::string> CosignClient::propose_checkpoint(const Peer& peer,
+                                                                      const registry::StoredCheckpoint& c,
+                                                                      const json& typed_data,
+                                                                      const registry::Registry& reg,
+                                                                      std::uint64_t start, json& refused) const {
+  auto entries = entries_from(reg, start, c.checkpoint.tree_size);
+  if (!entries) return peer.url + ": " + entries.error().detail;
+  const json body = {{"checkpoint", typed_data}, {"digest", c.digest.hex()}, {"start", start},
+                     {"entries", std::move(*entries)}};
+  return ask(peer, "/v1/cosign/checkpoint", body, c.digest, &refused);
+}
+
+// From the size the co-signer is known to hold: a gap larger than a page goes first in pages (POST
+// /v1/cosign/entries; each is proven a prefix of the checkpoint's tree there and stored), then the
+// checkpoint with the rest. A refusal saying where the co-signer is (entries_missing with holds,
+// too_many_entries with its limit) is followed from there, a few times at most. A catch-up longer than
+// timeout_ms stops with what is stored and goes on at the next checkpoint, so one far-behind co-signer
+// delays a checkpoint by that much at most.
 std::variant<Signature, std::string> CosignClient::ask_checkpoint(const Peer& peer, const registry::StoredCheckpoint& c,
                                                                   const json& typed_data,
                                                                   const registry::Registry& reg) const {
-  std::uint64_t start = 0;
-  {
-    std::lock_guard lock(mu_);
-    start = std::min(known_size_[peer.url], c.checkpoint.tree_size);
-  }
-  std::variant<Signature, std::string> r = std::string();
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    auto entries = entries_from(reg, start, c.checkpoint.tree_size);
-    if (!entries) return peer.url + ": " + entries.error().detail;
-    const json body = {{"checkpoint", typed_data}, {"digest", c.digest.hex()}, {"start", start},
-                       {"entries", std::move(*entries)}};
+  const std::uint64_t tree = c.checkpoint.tree_size;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms_);
+  std::uint64_t start = known_size(peer, tree), page = page_entries_;
+  bool one_body = false;  // a co-signer of the previous version: the whole gap in the checkpoint request
+  for (int setbacks = 0; setbacks < 4; ++setbacks) {
     json refused;
-    r = ask(peer, "/v1/cosign/checkpoint", body, c.digest, &refused);
-    if (std::holds_alternative<Signature>(r)) {
-      std::lock_guard lock(mu_);
-      known_size_[peer.url] = c.checkpoint.tree_size;
-      return r;
+    std::string why;
+    while (!one_body && tree - start > page) {
+      if (std::chrono::steady_clock::now() > deadline)
+        return peer.url + ": catching up (holds " + std::to_string(start) + " of " + std::to_string(tree) +
+               " entries), goes on at the next checkpoint";
+      auto r = push_page(peer, c, typed_data, reg, start, page, refused);
+      if (auto* holds = std::get_if<std::uint64_t>(&r)) {
+        remember_size(peer, start = *holds);
+        continue;
+      }
+      why = std::get<std::string>(r);
+      one_body = no_such_endpoint(refused);
+      if (!one_body) break;
     }
-    const bool missing = refused.is_object() && refused.value("error", "") == "entries_missing" &&
-                         refused.contains("holds") && refused["holds"].is_number_unsigned();
-    if (!missing || refused["holds"].get<std::uint64_t>() >= start) return r;
-    start = refused["holds"].get<std::uint64_t>();
+    if (why.empty() || one_body) {
+      auto r = propose_checkpoint(peer, c, typed_data, reg, start, refused);
+      if (std::holds_alternative<Signature>(r)) {
+        remember_size(peer, tree);
+        return r;
+      }
+      why = std::get<std::string>(r);
+    }
+    if (!resume_point(refused, start, page)) return why;
   }
-  return r;
+  return peer.url + ": the co-signer kept moving its position";
 }
 
 Collected CosignClient::checkpoint(const registry::StoredCheckpoint& c, const eip712::Domain& domain,

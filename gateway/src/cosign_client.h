@@ -1,6 +1,7 @@
 // Internal: the quorum leader's side of co-signing (SPEC §3.3). It sends each co-signer the episode and the
 // proposed attestation (POST /v1/cosign/attestation), or a reserved checkpoint with the log entries it
-// covers (POST /v1/cosign/checkpoint), all in parallel, each bounded by quorum.timeout_ms, and keeps only
+// covers (POST /v1/cosign/checkpoint, a gap beyond quorum.page_entries first in pages to POST
+// /v1/cosign/entries), all in parallel, each bounded by quorum.timeout_ms, and keeps only
 // the answers that count: a valid signature over the leader's digest from a member of the oracle set, not
 // the leader's own, not repeated. The leader adds its own signature only when the quorum is reached, so no
 // signature of an unrecorded digest leaves this process.
@@ -21,6 +22,10 @@
 #include "han/gateway/key_files.h"
 #include "han/registry/quorum.h"
 #include "han/registry/registry.h"
+
+namespace han::chain {
+struct HttpResponse;  // han/chain/http_client.h (han::chain, private to han::gateway)
+}
 
 namespace han::gateway {
 
@@ -56,14 +61,27 @@ class CosignClient {
     std::string url;
     std::string key;
   };
-  CosignClient(registry::OracleSet set, Address own, std::vector<Peer> peers, unsigned timeout_ms);
+  CosignClient(registry::OracleSet set, Address own, std::vector<Peer> peers, unsigned timeout_ms,
+               std::uint64_t page_entries);
   /// One co-signer's answer: its signature when it counts, else the refusal text.
   /// `refusal_body`, when given, receives the JSON of a refusal (entries_missing says how much it holds).
   std::variant<Signature, std::string> ask(const Peer& peer, const std::string& path, const nlohmann::json& body,
                                            const Bytes32& digest, nlohmann::json* refusal_body = nullptr) const;
+  /// One POST with the peer's key, bounded by timeout_ms.
+  Result<chain::HttpResponse> post(const Peer& peer, const std::string& path, const nlohmann::json& body) const;
   std::variant<Signature, std::string> ask_checkpoint(const Peer& peer, const registry::StoredCheckpoint& c,
                                                       const nlohmann::json& typed_data,
                                                       const registry::Registry& reg) const;
+  std::variant<std::uint64_t, std::string> push_page(const Peer& peer, const registry::StoredCheckpoint& c,
+                                                     const nlohmann::json& typed_data, const registry::Registry& reg,
+                                                     std::uint64_t start, std::uint64_t page,
+                                                     nlohmann::json& refused) const;
+  std::variant<Signature, std::string> propose_checkpoint(const Peer& peer, const registry::StoredCheckpoint& c,
+                                                          const nlohmann::json& typed_data,
+                                                          const registry::Registry& reg, std::uint64_t start,
+                                                          nlohmann::json& refused) const;
+  std::uint64_t known_size(const Peer& peer, std::uint64_t at_most) const;
+  void remember_size(const Peer& peer, std::uint64_t size) const;
   /// Runs `one` for every peer in parallel; keeps the distinct counting signatures, in peer order.
   Collected gather(const Bytes32& digest,
                    const std::function<std::variant<Signature, std::string>(const Peer&)>& one) const;
@@ -72,6 +90,7 @@ class CosignClient {
   Address own_;
   std::vector<Peer> peers_;
   unsigned timeout_ms_;
+  std::uint64_t page_entries_;  ///< quorum.page_entries: the most entries one request carries
   mutable std::mutex mu_;
   mutable std::map<std::string, std::uint64_t> known_size_;  ///< per co-signer: the log size it holds
 };

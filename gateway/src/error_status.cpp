@@ -23,6 +23,7 @@ int status_for(const Error& e) {
       // quorum (cosign*): too few co-signatures; a co-signer's refusals
       {"quorum_not_met", 503},               {"attestation_differs", 409}, {"checkpoint_differs", 409},
       {"log_fork", 409},                     {"entries_missing", 409},   {"timestamp_skew", 409},
+      {"too_many_entries", 413},
   };
   if (auto it = kStatus.find(e.code); it != kStatus.end()) return it->second;
   // Every reader's code for malformed input (request fields, motions, embeddings, hashes).

@@ -4,6 +4,7 @@
 // the leader's whole corpus), the attestation rebuilt with the leader's timestamp; a checkpoint only when
 // the root recomputed over this node's own copy of the log plus the entries it was sent is the leader's.
 #include <cmath>
+#include <variant>
 
 #include "han/eip712/oracle_types.h"
 #include "han/gateway/signer.h"
@@ -192,41 +193,57 @@ Bytes tree_size_subject(std::uint64_t size) {
   return out;
 }
 
-Result<std::vector<Bytes32>> entries_field(const json& body) {
-  if (!body.contains("entries") || !body["entries"].is_array())
-    return make_error("missing_field", "entries (leaf digests) are required", "entries");
+// 0x-hex digests of `body[name]`, at most `limit` of them: the size is checked before any is read, so a
+// request never makes this node hold more than one page.
+Result<std::vector<Bytes32>> digests_field(const json& body, const std::string& name, std::uint64_t limit) {
+  if (!body.contains(name) || !body[name].is_array())
+    return make_error("missing_field", name + " (an array of 0x-hex digests) is required", name);
+  const json& arr = body[name];
+  if (arr.size() > limit)
+    return make_error("too_many_entries", name + " holds " + std::to_string(arr.size()) + " items, at most " +
+                                              std::to_string(limit) + " per request", name);
   std::vector<Bytes32> out;
-  for (std::size_t i = 0; i < body["entries"].size(); ++i) {
-    const json& e = body["entries"][i];
-    auto d = Bytes32::from_hex(e.is_string() ? e.get<std::string>() : std::string());
-    if (!d) return make_error("invalid_field", "an entry must be 0x + 32 bytes of hex", "entries[" + std::to_string(i) + "]");
+  out.reserve(arr.size());
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    auto d = Bytes32::from_hex(arr[i].is_string() ? arr[i].get<std::string>() : std::string());
+    if (!d) return make_error("invalid_field", "an item must be 0x + 32 bytes of hex", name + "[" + std::to_string(i) + "]");
     out.push_back(*d);
   }
   return out;
 }
 
-// The leader's entries [start, start + n) against the leaves this node holds: the overlap must agree, and
-// together they must reach exactly the checkpoint's size. Returns the leaves this node does not hold yet.
-Result<std::vector<Bytes32>> new_leaves(const CosignLog& log, std::uint64_t start, const std::vector<Bytes32>& entries,
-                                        std::uint64_t tree_size) {
+// A refusal as its answer; too many entries (413) says the limit, so a leader can page smaller.
+Answer digests_refusal(const Error& e, std::uint64_t limit) {
+  Answer a = answer_error(e);
+  if (e.code == "too_many_entries") a.body["limit"] = limit;
+  return a;
+}
+
+// The leader's entries [start, start + n) against the leaves this node holds: the overlap must agree.
+// Returns the leaves this node does not hold yet.
+Result<std::vector<Bytes32>> unheld_leaves(const CosignLog& log, std::uint64_t start, const std::vector<Bytes32>& entries) {
   if (start > log.size())
     return make_error("entries_missing", "this co-signer holds " + std::to_string(log.size()) + " leaves", "start");
-  if (start + entries.size() != tree_size)
-    return make_error("invalid_field", "start + entries must equal the checkpoint's treeSize", "entries");
-  for (std::uint64_t i = start; i < std::min(log.size(), tree_size); ++i) {
+  const std::uint64_t end = start + entries.size();
+  for (std::uint64_t i = start; i < std::min(log.size(), end); ++i) {
     if (entries[i - start] != log.leaf(i))
       return make_error("log_fork", "entry " + std::to_string(i) + " differs from the one this co-signer holds",
                         "entries[" + std::to_string(i - start) + "]");
   }
-  if (tree_size <= log.size()) return std::vector<Bytes32>{};
+  if (end <= log.size()) return std::vector<Bytes32>{};
   return std::vector<Bytes32>(entries.begin() + static_cast<std::ptrdiff_t>(log.size() - start), entries.end());
 }
 
-}  // namespace
+// The leader's proposal common to both checkpoint endpoints: the checkpoint under this node's domain,
+// its digest, `start` and at most one page of entries.
+struct CheckpointProposal {
+  eip712::LogCheckpoint checkpoint;
+  Bytes32 digest;
+  std::uint64_t start = 0;
+  std::vector<Bytes32> entries;
+};
 
-Answer Pipeline::cosign_checkpoint(const nlohmann::json& body) const {
-  const Impl& p = *impl_;
-  if (!is_cosigner()) return refuse(409, "not_cosigner", "this node is not a co-signer", "");
+std::variant<CheckpointProposal, Answer> read_proposal(const Pipeline::Impl& p, const json& body) {
   auto digest = digest_field(body);
   if (!digest) return answer_error(digest.error());
   if (!body.contains("checkpoint") || !body["checkpoint"].is_object())
@@ -237,33 +254,102 @@ Answer Pipeline::cosign_checkpoint(const nlohmann::json& body) const {
     return refuse(400, "invalid_field", "digest is not the digest of the checkpoint", "digest");
   if (!body.contains("start") || !body["start"].is_number_unsigned())
     return refuse(400, "missing_field", "start (the first entry's index) is required", "start");
-  auto entries = entries_field(body);
-  if (!entries) return answer_error(entries.error());
+  const std::uint64_t limit = p.deps.config.quorum.page_entries;
+  auto entries = digests_field(body, "entries", limit);
+  if (!entries) return digests_refusal(entries.error(), limit);
+  return CheckpointProposal{*cp, *digest, body["start"].get<std::uint64_t>(), std::move(*entries)};
+}
+
+// Refusals that hold for any proposal of this checkpoint: another one of its size signed before.
+std::optional<Answer> signed_other(const Pipeline::Impl& p, const CheckpointProposal& c,
+                                   std::optional<registry::SigningReservation>* earlier = nullptr) {
+  auto found = p.deps.registry->signing_reservation(registry::SigningKind::checkpoint, tree_size_subject(c.checkpoint.tree_size));
+  if (!found) return answer_error(found.error());
+  if (*found && (*found)->digest != c.digest)
+    return refuse(409, "signing_conflict", "this co-signer signed another checkpoint of this tree size", "digest");
+  if (earlier) *earlier = std::move(*found);
+  return std::nullopt;
+}
+
+Answer unheld_refusal(const Error& e, const CosignLog& held) {
+  Answer a = answer_error(e);
+  if (e.code == "entries_missing") a.body["holds"] = held.size();
+  return a;
+}
+
+Answer root_differs(const Bytes32& leader, const Bytes32& ours, const std::string& detail) {
+  Answer a = refuse(409, "checkpoint_differs", detail, "rootHash");
+  a.body["differences"] = json::array({{{"field", "rootHash"}, {"leader", leader.hex()}, {"cosigner", ours.hex()}}});
+  return a;
+}
+
+constexpr std::uint64_t kMaxConsistencyProof = 128;  // 2·log2(2^64): a longer proof is wrong at any size
+
+// The page's end against the checkpoint: the tree this node would hold (its own root over its leaves and
+// the page) must be a prefix of the leader's (an RFC 6962 consistency proof from it to rootHash).
+Status prefix_of_checkpoint(const Bytes32& ours, std::uint64_t end, const eip712::LogCheckpoint& cp, const json& body) {
+  auto proof = digests_field(body, "consistency", kMaxConsistencyProof);
+  if (!proof) return proof.error();
+  const auto bytes = registry::merkle::to_bytes(*proof);
+  if (auto s = registry::merkle::verify_consistency(end, cp.tree_size, bytes, ours.view(), cp.root_hash.view()); !s)
+    return make_error("checkpoint_differs", "the tree over this co-signer's leaves and the page is not a prefix of rootHash (" +
+                                                s.error().code + ")", "rootHash");
+  return ok_status();
+}
+
+}  // namespace
+
+Answer Pipeline::cosign_entries(const nlohmann::json& body) const {
+  const Impl& p = *impl_;
+  if (!is_cosigner()) return refuse(409, "not_cosigner", "this node is not a co-signer", "");
+  auto read = read_proposal(p, body);
+  if (auto* a = std::get_if<Answer>(&read)) return *a;
+  const CheckpointProposal& c = std::get<CheckpointProposal>(read);
+  const std::uint64_t end = c.start + c.entries.size();
+  if (c.entries.empty() || end > c.checkpoint.tree_size)
+    return refuse(400, "invalid_field", "a page holds 1 or more entries and ends at or before treeSize", "entries");
 
   std::lock_guard lock(p.cosign_checkpoint_mu);
   CosignLog& held = *p.cosign_log;
-  const Bytes subject = tree_size_subject(cp->tree_size);
-  auto earlier = p.deps.registry->signing_reservation(registry::SigningKind::checkpoint, subject);
-  if (!earlier) return answer_error(earlier.error());
-  if (*earlier && (*earlier)->digest != *digest)
-    return refuse(409, "signing_conflict", "this co-signer signed another checkpoint of this tree size", "digest");
-  auto fresh = new_leaves(held, body["start"].get<std::uint64_t>(), *entries, cp->tree_size);
-  if (!fresh) {
-    Answer a = answer_error(fresh.error());
-    if (fresh.error().code == "entries_missing") a.body["holds"] = held.size();
-    return a;
+  if (auto refused = signed_other(p, c)) return *refused;
+  auto fresh = unheld_leaves(held, c.start, c.entries);
+  if (!fresh) return unheld_refusal(fresh.error(), held);
+  if (!fresh->empty()) {
+    const Bytes32 ours = held.root_with(held.size(), *fresh);
+    if (auto s = prefix_of_checkpoint(ours, end, c.checkpoint, body); !s) {
+      if (s.error().code != "checkpoint_differs") return digests_refusal(s.error(), kMaxConsistencyProof);
+      return root_differs(c.checkpoint.root_hash, ours, s.error().detail);
+    }
+    // Proven leaves of the tree the leader proposes: kept, so a restart resumes from here.
+    if (auto s = held.append(*fresh); !s) return answer_error(s.error());
   }
-  const Bytes32 root = held.root_with(std::min(held.size(), cp->tree_size), *fresh);
-  if (root != cp->root_hash) {
-    Answer a = refuse(409, "checkpoint_differs", "the root over the entries is not the leader's", "rootHash");
-    a.body["differences"] = json::array({{{"field", "rootHash"}, {"leader", cp->root_hash.hex()}, {"cosigner", root.hex()}}});
-    return a;
-  }
-  if (!*earlier) {
-    if (auto s = check_skew(p, cp->timestamp); !s) return answer_error(s.error());
+  return Answer{200, {{"holds", held.size()}, {"treeSize", c.checkpoint.tree_size}}, {}};
+}
+
+Answer Pipeline::cosign_checkpoint(const nlohmann::json& body) const {
+  const Impl& p = *impl_;
+  if (!is_cosigner()) return refuse(409, "not_cosigner", "this node is not a co-signer", "");
+  auto read = read_proposal(p, body);
+  if (auto* a = std::get_if<Answer>(&read)) return *a;
+  const CheckpointProposal& c = std::get<CheckpointProposal>(read);
+  if (c.start + c.entries.size() != c.checkpoint.tree_size)
+    return refuse(400, "invalid_field", "start + entries must equal the checkpoint's treeSize", "entries");
+
+  std::lock_guard lock(p.cosign_checkpoint_mu);
+  CosignLog& held = *p.cosign_log;
+  std::optional<registry::SigningReservation> earlier;
+  if (auto refused = signed_other(p, c, &earlier)) return *refused;
+  auto fresh = unheld_leaves(held, c.start, c.entries);
+  if (!fresh) return unheld_refusal(fresh.error(), held);
+  const Bytes32 root = held.root_with(std::min(held.size(), c.checkpoint.tree_size), *fresh);
+  if (root != c.checkpoint.root_hash)
+    return root_differs(c.checkpoint.root_hash, root, "the root over the entries is not the leader's");
+  if (!earlier) {
+    if (auto s = check_skew(p, c.checkpoint.timestamp); !s) return answer_error(s.error());
   }
   if (auto s = held.append(*fresh); !s) return answer_error(s.error());
-  return reserve_and_sign(p, registry::SigningKind::checkpoint, subject, *digest, cp->timestamp);
+  return reserve_and_sign(p, registry::SigningKind::checkpoint, tree_size_subject(c.checkpoint.tree_size), c.digest,
+                          c.checkpoint.timestamp);
 }
 
 }  // namespace han::gateway

@@ -31,3 +31,10 @@ han_add_gtest(gateway_pipeline_tests SOURCES test_pipeline_config.cpp test_pipel
               test_pipeline_provenance.cpp test_pipeline_cosign.cpp LIBS han::gateway SQLite::SQLite3 LABELS fast)
 han_add_gtest(gateway_pipeline_accept_tests SOURCES test_pipeline_accept.cpp LIBS han::gateway SQLite::SQLite3
               LABELS slow)
+
+# A co-signer catching up in pages (POST /v1/cosign/entries): a real leader pipeline and its CosignClient
+# against a co-signer server on loopback.
+han_add_gtest(cosign_paging_tests SOURCES test_cosign_paging.cpp LIBS han::gateway_http han::gateway han::chain
+              SQLite::SQLite3 Boost::headers LABELS fast)
+target_include_directories(cosign_paging_tests PRIVATE ${CMAKE_SOURCE_DIR}/gateway/src)
+han_compiles_asio(cosign_paging_tests)

@@ -1,6 +1,6 @@
 // The co-signer's internal endpoints (docs/chain.md "Quorum"): its leader, holding an `ingest` API key of
-// this node, proposes attestations and checkpoints; the Pipeline decides. On the validator pool: an
-// attestation re-runs the gate.
+// this node, proposes attestations and checkpoints (a large gap of log entries in pages first); the
+// Pipeline decides. On the validator pool: an attestation re-runs the gate, a page is hashed and fsync-ed.
 #include "body.h"
 #include "routes.h"
 
@@ -27,6 +27,8 @@ void add_cosign_routes(Router& router, const RouteContext& ctx) {
   const EpisodeBackend& be = ctx.deps.episodes;
   router.add({"POST", "/v1/cosign/attestation", {registry::Role::ingest}, true, false, proposal(be.cosign_attestation)});
   router.add({"POST", "/v1/cosign/checkpoint", {registry::Role::ingest}, true, false, proposal(be.cosign_checkpoint)});
+  // A page of a checkpoint's entries (hashing and an fsync): on the pool like the checkpoint itself.
+  router.add({"POST", "/v1/cosign/entries", {registry::Role::ingest}, true, false, proposal(be.cosign_entries)});
 }
 
 }  // namespace han::gateway::http

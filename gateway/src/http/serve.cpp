@@ -11,6 +11,7 @@ EpisodeBackend episode_backend(const Pipeline& p) {
   if (p.is_cosigner()) {
     b.cosign_attestation = [&p](const nlohmann::json& j) { return p.cosign_attestation(j); };
     b.cosign_checkpoint = [&p](const nlohmann::json& j) { return p.cosign_checkpoint(j); };
+    b.cosign_entries = [&p](const nlohmann::json& j) { return p.cosign_entries(j); };
     return b;
   }
   b.submit_episode = [&p](const nlohmann::json& j) { return p.submit_episode(j); };

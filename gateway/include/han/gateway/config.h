@@ -65,6 +65,9 @@ struct QuorumConfig {
   std::vector<CosignerEndpoint> cosigners;  ///< the leader's co-signers, asked in parallel
   unsigned timeout_ms = 10000;              ///< the leader waits this long for the co-signers' answers
   std::uint64_t max_skew_s = 300;           ///< a co-signer refuses a leader timestamp further from its clock
+  /// Log entries per co-sign request: the leader sends a larger gap in pages of this many, a co-signer
+  /// refuses more (413 too_many_entries), so neither side holds more than a page (≈ 68 bytes an entry).
+  std::uint64_t page_entries = 4096;
 };
 
 /// The gateway's registry defaults: base capacity > 0, so a fresh contributor's submissions are eligible.

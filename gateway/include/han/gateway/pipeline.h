@@ -65,8 +65,11 @@ class Pipeline {
   // signing record and copy of the log; 200 {signature, signer, digest} or a refusal naming what differs.
   /// POST /v1/cosign/attestation {episode, attestation, digest, novelty}.
   Answer cosign_attestation(const nlohmann::json& request) const;
-  /// POST /v1/cosign/checkpoint {checkpoint, digest, start, entries}.
+  /// POST /v1/cosign/checkpoint {checkpoint, digest, start, entries}: the entries reach treeSize.
   Answer cosign_checkpoint(const nlohmann::json& request) const;
+  /// POST /v1/cosign/entries {checkpoint, digest, start, entries, consistency}: one page of a larger gap,
+  /// stored once proven a prefix of the checkpoint's tree; 200 {holds, treeSize}, nothing signed.
+  Answer cosign_entries(const nlohmann::json& request) const;
   bool is_cosigner() const;
 
   const registry::Registry& registry() const;

@@ -29,6 +29,7 @@ struct EpisodeBackend {
   /// Co-signer mode only (`hanctl serve --cosigner`); empty: the endpoints answer 503 not_ready.
   std::function<Answer(const nlohmann::json&)> cosign_attestation;  ///< POST /v1/cosign/attestation
   std::function<Answer(const nlohmann::json&)> cosign_checkpoint;   ///< POST /v1/cosign/checkpoint
+  std::function<Answer(const nlohmann::json&)> cosign_entries;      ///< POST /v1/cosign/entries
 };
 
 struct ServerDeps {
