@@ -145,6 +145,7 @@ components:
           properties:
             validatorId: {$ref: "#/components/schemas/Bytes32"}
             holds: {type: integer, description: "entries_missing: the leaves this co-signer holds"}
+            limit: {type: integer, description: "too_many_entries: the most items the field may hold per request"}
             differences:
               type: array
               items: {type: object, properties: {field: {type: string}, leader: {}, cosigner: {}}}
@@ -395,6 +396,8 @@ paths:
         checkpoint's treeSize. The co-signer compares them with its own copy of the log (the leaves of every
         checkpoint it signed before; a difference is log_fork), recomputes the RFC 6962 root and signs only
         when it equals rootHash; the new leaves are stored (fsync) before it signs. One checkpoint per tree size.
+        At most quorum.page_entries (default 4096) entries: a larger gap goes first in pages to
+        POST /v1/cosign/entries, and this request carries the last one.
       requestBody:
         required: true
         content:
@@ -414,6 +417,55 @@ paths:
         "409":
           description: "checkpoint_differs (rootHash), log_fork, entries_missing (with `holds`: the leaves it has; ask again from there), signing_conflict, timestamp_skew"
           content: {application/json: {schema: {$ref: "#/components/schemas/CosignRefusal"}}}
+        "413":
+          description: "too_many_entries (field entries, with `limit`: the most entries one request may carry); body_too_large"
+          content: {application/json: {schema: {$ref: "#/components/schemas/CosignRefusal"}}}
+        "503": {$ref: "#/components/responses/Overload"}
+  /v1/cosign/entries:
+    post:
+      summary: "Co-signer mode: one page of the log entries of the leader's reserved LogCheckpoint, before the checkpoint itself"
+      security: [{apiKey: []}]
+      description: |
+        Internal, role ingest, on the validator pool. `entries` are the leaf data from index `start` (at most
+        quorum.page_entries, at least one, ending at or before the checkpoint's treeSize); `consistency` is the
+        RFC 6962 consistency proof from size start + len(entries) to treeSize. The overlap with the leaves it
+        holds must agree (log_fork). The co-signer computes the root over its own leaves plus the page and
+        appends the page (fsync) only when the proof shows that tree a prefix of rootHash; it signs nothing
+        here (POST /v1/cosign/checkpoint does, over the root it computes). A page it already holds is
+        answered with where it is.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [checkpoint, digest, start, entries, consistency]
+              properties:
+                checkpoint: {$ref: "#/components/schemas/TypedData"}
+                digest: {$ref: "#/components/schemas/Bytes32"}
+                start: {type: integer, minimum: 0}
+                entries: {type: array, minItems: 1, items: {$ref: "#/components/schemas/Bytes32"}}
+                consistency: {type: array, maxItems: 128, items: {$ref: "#/components/schemas/Bytes32"}}
+      responses:
+        "200":
+          description: "stored (or held already): the leaves it now holds; the leader goes on from `holds`"
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [holds, treeSize]
+                properties:
+                  holds: {type: integer, description: "the leaves this co-signer holds durably"}
+                  treeSize: {type: integer, description: "the checkpoint's treeSize"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "409":
+          description: "checkpoint_differs (rootHash: the page and its proof are not a prefix of the leader's tree; nothing stored), log_fork, entries_missing (with `holds`), signing_conflict"
+          content: {application/json: {schema: {$ref: "#/components/schemas/CosignRefusal"}}}
+        "413":
+          description: "too_many_entries (field entries or consistency, with `limit`); body_too_large"
+          content: {application/json: {schema: {$ref: "#/components/schemas/CosignRefusal"}}}
+        "503": {$ref: "#/components/responses/Overload"}
   /v1/claims:
     post:
       summary: Reward claims are hard-disabled
