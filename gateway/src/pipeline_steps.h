@@ -22,6 +22,7 @@ struct Assessed {
   std::optional<double> novelty;
   validator::GateResult gate;
   eip712::PhysicsMetrics physics;
+  registry::GateMetrics metrics;  ///< the gate run's numbers the record keeps (a retry: the reserved run's)
   double quality = 0;
   std::vector<std::string> flags;
 };

@@ -1,6 +1,7 @@
 // SPEC §2 steps 1–11 for one episode: parse, hash, provenance, duplicate and novelty, gate, quality, band,
 // then reserve → sign → accept (capacity, attestation, log, eligibility) and answer.
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "episode_request.h"
@@ -56,6 +57,31 @@ registry::EpisodeMeta meta_of(const Assessed& a) {
 
 registry::GateMetrics metrics_of(const validator::GateResult& g) {
   return {g.survived, g.tracked_s, g.mpjpe_mm, g.foot_skate_cm_s, g.residual_g_mean, g.assist_g_mean};
+}
+
+// The gate metrics as a reservation keeps them. A non-finite number is written as null (JSON has no NaN)
+// and read back as NaN, so what is recorded on a retry is what the first attempt would have recorded.
+json reserved_metrics_json(const registry::GateMetrics& m) {
+  return {{"survived", m.survived},
+          {"trackedS", m.tracked_s},
+          {"mpjpeMm", m.mpjpe_mm},
+          {"footSkateCmS", m.foot_skate_cm_s},
+          {"residualFraction", m.residual_fraction},
+          {"assistFraction", m.assist_fraction}};
+}
+
+std::optional<registry::GateMetrics> reserved_metrics_of(const json& j) {
+  if (!j.is_object() || !j.contains("survived") || !j["survived"].is_boolean()) return std::nullopt;
+  registry::GateMetrics m;
+  m.survived = j["survived"].get<bool>();
+  for (auto [key, field] : {std::pair{"trackedS", &m.tracked_s}, std::pair{"mpjpeMm", &m.mpjpe_mm},
+                            std::pair{"footSkateCmS", &m.foot_skate_cm_s},
+                            std::pair{"residualFraction", &m.residual_fraction},
+                            std::pair{"assistFraction", &m.assist_fraction}}) {
+    if (!j.contains(key) || !(j[key].is_number() || j[key].is_null())) return std::nullopt;
+    *field = j[key].is_null() ? std::numeric_limits<double>::quiet_NaN() : j[key].get<double>();
+  }
+  return m;
 }
 
 // The gate's reasons as stored text (whatever the validator's reason type: text or {code, …}).
@@ -134,6 +160,7 @@ Status gate_and_quality(const Pipeline::Impl& p, Assessed& a) {
   const auto& g = a.gate;
   a.physics = eip712::PhysicsMetrics::from_gate(g.survived, g.tracked_s, g.mpjpe_mm, g.foot_skate_cm_s,
                                                 g.residual_g_mean, g.assist_g_mean);
+  a.metrics = metrics_of(g);
   a.flags = compare_physics(a.request.physics, a.physics);
   a.quality = quality(base_quality(a.request.scores, q), a.novelty, a.request.diversity, q);
   return ok_status();
@@ -146,7 +173,7 @@ Answer reject(const Pipeline::Impl& p, const Assessed& a) {
   r.validator_id = a.gate.validator_id;
   r.contributor = a.request.contributor;
   r.meta = meta_of(a);
-  r.metrics = metrics_of(a.gate);
+  r.metrics = a.metrics;
   r.quality = a.quality;
   r.novelty = a.novelty;
   r.band = 0;
@@ -185,14 +212,16 @@ Result<std::vector<Signature>> sign_attestation(const Pipeline::Impl& p, const A
 }
 
 // What a reservation keeps so that a retry (or another instance) signs the same message again: the
-// attestation as typed data, the novelty and Q it was derived from (both vary with the corpus), and the
-// request's scores and diversity (what the co-signers derive Q and the weight from).
+// attestation as typed data, the novelty and Q it was derived from (both vary with the corpus), the
+// request's scores and diversity (what the co-signers derive Q and the weight from), and the gate run's
+// metrics (a retry on a reconfigured gate records the run its attestation's validatorId stands for).
 std::string reservation_message(const Pipeline::Impl& p, const eip712::MotionAttestation& att, const Assessed& a) {
   return json{{"typedData", eip712::to_typed_data(att, p.domain())},
               {"quality", a.quality},
               {"novelty", a.novelty ? json(*a.novelty) : json(nullptr)},
               {"scores", a.request.scores},
-              {"diversity", a.request.diversity}}
+              {"diversity", a.request.diversity},
+              {"metrics", reserved_metrics_json(a.metrics)}}
       .dump();
 }
 
@@ -205,9 +234,22 @@ std::optional<std::string> differing_field(const eip712::MotionAttestation& att,
   return std::nullopt;
 }
 
-// The attestation an earlier reservation was made for, its novelty and Q put back into `a`. A request for
-// another contributor, task, scores or diversity is refused naming the field; a reservation from before
-// schema 4 kept only its timestamp, so the rest is derived again (and may differ: signing_conflict).
+// The reserved gate metrics put back into `a`, and the submitted physics compared with the reserved
+// attestation's. A reservation made before the message kept metrics leaves this run's (the same whenever
+// the gate's validatorId is the reserved one).
+Status restore_metrics(Assessed& a, const json& doc, const eip712::MotionAttestation& att) {
+  if (!doc.contains("metrics")) return ok_status();
+  auto metrics = reserved_metrics_of(doc["metrics"]);
+  if (!metrics) return make_error("reservation_unreadable", "the signing reservation's metrics cannot be read", "digest");
+  a.metrics = *metrics;
+  a.flags = compare_physics(a.request.physics, att.physics);
+  return ok_status();
+}
+
+// The attestation an earlier reservation was made for, its novelty, Q and gate metrics put back into `a`.
+// A request for another contributor, task, scores or diversity is refused naming the field; a reservation
+// from before schema 4 kept only its timestamp, so the rest is derived again (and may differ:
+// signing_conflict).
 Result<eip712::MotionAttestation> reserved_attestation(const Pipeline::Impl& p, Assessed& a,
                                                        const registry::SigningReservation& r) {
   if (r.message.empty()) return attestation_of(a, r.timestamp);
@@ -221,6 +263,7 @@ Result<eip712::MotionAttestation> reserved_attestation(const Pipeline::Impl& p, 
   if (auto field = differing_field(*att, doc, a))
     return make_error("reservation_differs", "this episode's attestation was reserved with another " + *field,
                       *field);
+  if (auto s = restore_metrics(a, doc, *att); !s) return s.error();
   a.quality = doc["quality"].get<double>();
   a.novelty = doc["novelty"].is_null() ? std::nullopt : std::optional<double>(doc["novelty"].get<double>());
   return *att;
@@ -261,7 +304,7 @@ Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, Assessed& a, const jso
     r.signatures = std::move(*sigs);
   }
   r.meta = meta_of(a);
-  r.metrics = metrics_of(a.gate);
+  r.metrics = a.metrics;
   r.quality = a.quality;
   r.novelty = a.novelty;
   r.near_duplicate = a.novelty && *a.novelty < p.deps.config.quality.near_duplicate_below;

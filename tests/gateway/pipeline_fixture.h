@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -122,15 +123,21 @@ struct PipelineHarness {
   }
   json request(const std::string& csv) const { return request(csv, now - 60, device); }
 
-  std::int64_t count(const std::string& sql) const {
+  /// The first column of the first row `sql` selects, read by `column`; `none` when it selects no row.
+  template <typename T>
+  T first_value(const std::string& sql, T (*column)(sqlite3_stmt*, int), T none) const {
     sqlite3* db = nullptr;
     sqlite3_open_v2(dir.file("r.db").c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
     sqlite3_stmt* st = nullptr;
     sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr);
-    const std::int64_t n = sqlite3_step(st) == SQLITE_ROW ? sqlite3_column_int64(st, 0) : -1;
+    const T v = sqlite3_step(st) == SQLITE_ROW ? column(st, 0) : none;
     sqlite3_finalize(st);
     sqlite3_close(db);
-    return n;
+    return v;
+  }
+  std::int64_t count(const std::string& sql) const { return first_value<sqlite3_int64>(sql, sqlite3_column_int64, -1); }
+  double real(const std::string& sql) const {
+    return first_value(sql, sqlite3_column_double, std::numeric_limits<double>::quiet_NaN());
   }
   /// Row counts of every table a submission may touch, and the log root.
   std::string state() const {

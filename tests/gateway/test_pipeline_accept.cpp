@@ -133,6 +133,56 @@ TEST(PipelineAccept, RetryAfterTheCorpusChangedSignsTheReservedAttestation) {
   EXPECT_EQ(e[0].novelty, e[1].novelty);
 }
 
+// The gate `shared_gate()` with other tracking gains: other metrics, another validatorId (an operator's
+// reconfiguration between an attempt and its retry).
+std::shared_ptr<const validator::Gate> reconfigured_gate() {
+  validator::GateConfig c = shared_gate()->config();
+  c.tracker.kp_per_limit = 3.0;
+  return std::make_shared<const validator::Gate>(validator::Gate::create(shared_gate()->robot(), c).value());
+}
+
+validator::GateResult gate_run(const validator::Gate& gate, const std::string& csv) {
+  validator::GateOptions options;
+  options.keep_series = false;
+  return gate.run(validator::parse_motion_csv(csv, 30, validator::MotionLimits{}).value(), options).value();
+}
+
+// The first attempt reserved its attestation and failed; the operator then reconfigured the gate. The retry
+// signs the reserved attestation (the old validatorId) and records the metrics of the run it was derived
+// from, the ones an auditor re-running that validatorId gets, not the new gate's; the submitted physics
+// are compared with the signed ones too.
+TEST(PipelineAccept, RetryOnAReconfiguredGateRecordsTheReservedRunsMetrics) {
+  PipelineHarness h;
+  const std::string csv = walk_csv(72);
+  const auto gate = reconfigured_gate();
+  const validator::GateResult before = gate_run(*shared_gate(), csv), after = gate_run(*gate, csv);
+  ASSERT_NE(before.validator_id, after.validator_id);
+  ASSERT_NE(before.mpjpe_mm, after.mpjpe_mm) << "the two gates must disagree for this test to mean anything";
+  json req = h.request(csv);
+  req["physics"] = physics_json(eip712::PhysicsMetrics::from_gate(before.survived, before.tracked_s, before.mpjpe_mm,
+                                                                  before.foot_skate_cm_s, before.residual_g_mean,
+                                                                  before.assist_g_mean));
+  ASSERT_EQ(h.make_pipeline(OracleSigner::from_keys({}))->submit_episode(req).status, 500);
+  const auto reserved =
+      h.registry->signing_reservation(registry::SigningKind::attestation, csv_hash(csv).view()).value();
+  ASSERT_TRUE(reserved.has_value());
+
+  h.now += 120;
+  auto upgraded = Pipeline::create({h.config, h.registry, gate, h.signer, [&h] { return h.now; }}).value();
+  const Answer retry = upgraded->submit_episode(req);
+  ASSERT_EQ(retry.status, 201) << retry.body.dump();
+  EXPECT_EQ(retry.body["digest"], reserved->digest.hex());
+  EXPECT_EQ(retry.body["typedData"]["message"]["validatorId"], before.validator_id.hex());
+  EXPECT_EQ(retry.body["metrics"], req["physics"]);
+  EXPECT_EQ(h.real("SELECT tracked_s FROM episodes"), before.tracked_s);
+  EXPECT_EQ(h.real("SELECT mpjpe_mm FROM episodes"), before.mpjpe_mm);
+  EXPECT_EQ(h.real("SELECT foot_skate_cm_s FROM episodes"), before.foot_skate_cm_s);
+  EXPECT_EQ(h.real("SELECT residual_fraction FROM episodes"), before.residual_g_mean);
+  EXPECT_EQ(h.real("SELECT assist_fraction FROM episodes"), before.assist_g_mean);
+  EXPECT_EQ(h.count("SELECT survived FROM episodes"), before.survived ? 1 : 0);
+  EXPECT_EQ(h.count("SELECT COUNT(*) FROM episodes WHERE reasons LIKE '%submitted_physics_differs%'"), 0);
+}
+
 // A retry with other scores, or another contributor's request, for an episode reserved: 409 naming the field.
 TEST(PipelineAccept, RetryThatIsNotTheReservedRequestIsRefusedNamingTheField) {
   PipelineHarness h;
