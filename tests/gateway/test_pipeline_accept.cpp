@@ -1,5 +1,6 @@
 // The episode pipeline end to end on the real gate and a real SQLite file: accept, duplicate, signing
 // record (retry after an interrupted attempt, conflicting digest), rejection, over capacity.
+#include <algorithm>
 #include <thread>
 
 #include "han/registry/merkle.h"
@@ -205,43 +206,67 @@ TEST(PipelineAccept, RetryThatIsNotTheReservedRequestIsRefusedNamingTheField) {
   EXPECT_EQ(h.signer->signatures_made(), 0u);
 }
 
-// Two instances on one database, their clocks 7 s apart. The second reads no attestation and no
-// reservation, then (its clock read for the timestamp) the first instance handles the same episode.
+// Two instances on one database, the second's clock 7 s and more ahead. The second reads no attestation
+// and no reservation, then (its clock read for the timestamp) the first instance handles the same episode.
+// Which read that is, is found on an episode of the second's own, not assumed: each read returns another
+// second, so the attestation's timestamp names the read it came from.
 struct TwoInstances {
   PipelineHarness h;
   std::shared_ptr<registry::Registry> registry2 =
       registry::Registry::open(h.dir.file("r.db"), h.config.registry).value();
-  int clock_reads = 0;
+  std::vector<std::uint64_t> reads;  // what the second's clock returned, in order
+  std::size_t meanwhile_at = 0;      // the read (1-based) that runs `meanwhile`
   std::function<void()> meanwhile;
+  bool meanwhile_ran = false;
   std::unique_ptr<Pipeline> second =
       Pipeline::create({h.config, registry2, shared_gate(), h.signer, [this] {
-                          if (++clock_reads == 2 && meanwhile) meanwhile();
-                          return h.now + 7;
+                          reads.push_back(h.now + 7 + reads.size());
+                          if (reads.size() == meanwhile_at && meanwhile) {
+                            meanwhile_ran = true;
+                            meanwhile();
+                          }
+                          return reads.back();
                         }})
           .value();
+
+  // Sets meanwhile_at to the read whose value became the timestamp of an episode the second signed alone.
+  void find_the_timestamp_read() {
+    reads.clear();
+    const Answer alone = second->submit_episode(h.request(walk_csv(71)));
+    ASSERT_EQ(alone.status, 201) << alone.body.dump();
+    const auto stamp = alone.body["typedData"]["message"]["timestamp"].get<std::uint64_t>();
+    const auto at = std::find(reads.begin(), reads.end(), stamp);
+    ASSERT_NE(at, reads.end()) << "the timestamp is none of the clock's reads";
+    meanwhile_at = static_cast<std::size_t>(at - reads.begin()) + 1;
+    reads.clear();
+  }
 };
 
 TEST(PipelineAccept, SecondInstanceAnswersTheFirstInstancesAttestation) {
   TwoInstances t;
+  ASSERT_NO_FATAL_FAILURE(t.find_the_timestamp_read());
   const json req = t.h.request(walk_csv(69));
   Answer first;
   t.meanwhile = [&] { first = t.h.pipeline->submit_episode(req); };
   const Answer second = t.second->submit_episode(req);
+  ASSERT_TRUE(t.meanwhile_ran);
   ASSERT_EQ(first.status, 201) << first.body.dump();
   ASSERT_EQ(second.status, 200) << second.body.dump();
   EXPECT_EQ(second.body["digest"], first.body["digest"]);
   EXPECT_EQ(second.body["typedData"]["message"]["timestamp"], kNow);
-  EXPECT_EQ(t.h.count("SELECT COUNT(*) FROM log_leaves"), 1);
+  EXPECT_EQ(t.h.count("SELECT COUNT(*) FROM log_leaves"), 2);  // this episode's and the second's own
 }
 
 // The first instance's attempt reserved and stopped (its key failed): the second signs that reservation.
 TEST(PipelineAccept, SecondInstanceCompletesTheFirstInstancesReservation) {
   TwoInstances t;
+  ASSERT_NO_FATAL_FAILURE(t.find_the_timestamp_read());
   const json req = t.h.request(walk_csv(70));
   auto keyless = t.h.make_pipeline(OracleSigner::from_keys({}));
   Answer first;
   t.meanwhile = [&] { first = keyless->submit_episode(req); };
   const Answer second = t.second->submit_episode(req);
+  ASSERT_TRUE(t.meanwhile_ran);
   ASSERT_EQ(first.status, 500) << first.body.dump();
   ASSERT_EQ(second.status, 201) << second.body.dump();
   const auto reserved =
