@@ -27,7 +27,10 @@ add_dependencies(hanctl_hostile_json_tests hanctl)
 
 # The episode pipeline (gateway library): config, novelty and provenance without many gate runs (fast);
 # the accept paths on the real gate (slow: each gate run costs seconds).
+# The quorum case serves its co-signer over the real HTTP server and makes the leader's CosignClient (internal).
 han_add_gtest(gateway_pipeline_tests SOURCES test_pipeline_config.cpp test_pipeline_novelty.cpp
-              test_pipeline_provenance.cpp test_pipeline_cosign.cpp LIBS han::gateway SQLite::SQLite3 LABELS fast)
+              test_pipeline_provenance.cpp test_pipeline_cosign.cpp LIBS han::gateway han::gateway_http
+              SQLite::SQLite3 LABELS fast)
+target_include_directories(gateway_pipeline_tests PRIVATE ${CMAKE_SOURCE_DIR}/gateway/src)
 han_add_gtest(gateway_pipeline_accept_tests SOURCES test_pipeline_accept.cpp LIBS han::gateway SQLite::SQLite3
               LABELS slow)
