@@ -1,5 +1,6 @@
 // The episode pipeline end to end on the real gate and a real SQLite file: accept, duplicate, signing
 // record (retry after an interrupted attempt, conflicting digest), rejection, over capacity.
+#include <algorithm>
 #include <thread>
 
 #include "han/registry/merkle.h"
@@ -133,6 +134,56 @@ TEST(PipelineAccept, RetryAfterTheCorpusChangedSignsTheReservedAttestation) {
   EXPECT_EQ(e[0].novelty, e[1].novelty);
 }
 
+// The gate `shared_gate()` with other tracking gains: other metrics, another validatorId (an operator's
+// reconfiguration between an attempt and its retry).
+std::shared_ptr<const validator::Gate> reconfigured_gate() {
+  validator::GateConfig c = shared_gate()->config();
+  c.tracker.kp_per_limit = 3.0;
+  return std::make_shared<const validator::Gate>(validator::Gate::create(shared_gate()->robot(), c).value());
+}
+
+validator::GateResult gate_run(const validator::Gate& gate, const std::string& csv) {
+  validator::GateOptions options;
+  options.keep_series = false;
+  return gate.run(validator::parse_motion_csv(csv, 30, validator::MotionLimits{}).value(), options).value();
+}
+
+// The first attempt reserved its attestation and failed; the operator then reconfigured the gate. The retry
+// signs the reserved attestation (the old validatorId) and records the metrics of the run it was derived
+// from, the ones an auditor re-running that validatorId gets, not the new gate's; the submitted physics
+// are compared with the signed ones too.
+TEST(PipelineAccept, RetryOnAReconfiguredGateRecordsTheReservedRunsMetrics) {
+  PipelineHarness h;
+  const std::string csv = walk_csv(72);
+  const auto gate = reconfigured_gate();
+  const validator::GateResult before = gate_run(*shared_gate(), csv), after = gate_run(*gate, csv);
+  ASSERT_NE(before.validator_id, after.validator_id);
+  ASSERT_NE(before.mpjpe_mm, after.mpjpe_mm) << "the two gates must disagree for this test to mean anything";
+  json req = h.request(csv);
+  req["physics"] = physics_json(eip712::PhysicsMetrics::from_gate(before.survived, before.tracked_s, before.mpjpe_mm,
+                                                                  before.foot_skate_cm_s, before.residual_g_mean,
+                                                                  before.assist_g_mean));
+  ASSERT_EQ(h.make_pipeline(OracleSigner::from_keys({}))->submit_episode(req).status, 500);
+  const auto reserved =
+      h.registry->signing_reservation(registry::SigningKind::attestation, csv_hash(csv).view()).value();
+  ASSERT_TRUE(reserved.has_value());
+
+  h.now += 120;
+  auto upgraded = Pipeline::create({h.config, h.registry, gate, h.signer, [&h] { return h.now; }}).value();
+  const Answer retry = upgraded->submit_episode(req);
+  ASSERT_EQ(retry.status, 201) << retry.body.dump();
+  EXPECT_EQ(retry.body["digest"], reserved->digest.hex());
+  EXPECT_EQ(retry.body["typedData"]["message"]["validatorId"], before.validator_id.hex());
+  EXPECT_EQ(retry.body["metrics"], req["physics"]);
+  EXPECT_EQ(h.real("SELECT tracked_s FROM episodes"), before.tracked_s);
+  EXPECT_EQ(h.real("SELECT mpjpe_mm FROM episodes"), before.mpjpe_mm);
+  EXPECT_EQ(h.real("SELECT foot_skate_cm_s FROM episodes"), before.foot_skate_cm_s);
+  EXPECT_EQ(h.real("SELECT residual_fraction FROM episodes"), before.residual_g_mean);
+  EXPECT_EQ(h.real("SELECT assist_fraction FROM episodes"), before.assist_g_mean);
+  EXPECT_EQ(h.count("SELECT survived FROM episodes"), before.survived ? 1 : 0);
+  EXPECT_EQ(h.count("SELECT COUNT(*) FROM episodes WHERE reasons LIKE '%submitted_physics_differs%'"), 0);
+}
+
 // A retry with other scores, or another contributor's request, for an episode reserved: 409 naming the field.
 TEST(PipelineAccept, RetryThatIsNotTheReservedRequestIsRefusedNamingTheField) {
   PipelineHarness h;
@@ -155,43 +206,67 @@ TEST(PipelineAccept, RetryThatIsNotTheReservedRequestIsRefusedNamingTheField) {
   EXPECT_EQ(h.signer->signatures_made(), 0u);
 }
 
-// Two instances on one database, their clocks 7 s apart. The second reads no attestation and no
-// reservation, then (its clock read for the timestamp) the first instance handles the same episode.
+// Two instances on one database, the second's clock 7 s and more ahead. The second reads no attestation
+// and no reservation, then (its clock read for the timestamp) the first instance handles the same episode.
+// Which read that is, is found on an episode of the second's own, not assumed: each read returns another
+// second, so the attestation's timestamp names the read it came from.
 struct TwoInstances {
   PipelineHarness h;
   std::shared_ptr<registry::Registry> registry2 =
       registry::Registry::open(h.dir.file("r.db"), h.config.registry).value();
-  int clock_reads = 0;
+  std::vector<std::uint64_t> reads;  // what the second's clock returned, in order
+  std::size_t meanwhile_at = 0;      // the read (1-based) that runs `meanwhile`
   std::function<void()> meanwhile;
+  bool meanwhile_ran = false;
   std::unique_ptr<Pipeline> second =
       Pipeline::create({h.config, registry2, shared_gate(), h.signer, [this] {
-                          if (++clock_reads == 2 && meanwhile) meanwhile();
-                          return h.now + 7;
+                          reads.push_back(h.now + 7 + reads.size());
+                          if (reads.size() == meanwhile_at && meanwhile) {
+                            meanwhile_ran = true;
+                            meanwhile();
+                          }
+                          return reads.back();
                         }})
           .value();
+
+  // Sets meanwhile_at to the read whose value became the timestamp of an episode the second signed alone.
+  void find_the_timestamp_read() {
+    reads.clear();
+    const Answer alone = second->submit_episode(h.request(walk_csv(71)));
+    ASSERT_EQ(alone.status, 201) << alone.body.dump();
+    const auto stamp = alone.body["typedData"]["message"]["timestamp"].get<std::uint64_t>();
+    const auto at = std::find(reads.begin(), reads.end(), stamp);
+    ASSERT_NE(at, reads.end()) << "the timestamp is none of the clock's reads";
+    meanwhile_at = static_cast<std::size_t>(at - reads.begin()) + 1;
+    reads.clear();
+  }
 };
 
 TEST(PipelineAccept, SecondInstanceAnswersTheFirstInstancesAttestation) {
   TwoInstances t;
+  ASSERT_NO_FATAL_FAILURE(t.find_the_timestamp_read());
   const json req = t.h.request(walk_csv(69));
   Answer first;
   t.meanwhile = [&] { first = t.h.pipeline->submit_episode(req); };
   const Answer second = t.second->submit_episode(req);
+  ASSERT_TRUE(t.meanwhile_ran);
   ASSERT_EQ(first.status, 201) << first.body.dump();
   ASSERT_EQ(second.status, 200) << second.body.dump();
   EXPECT_EQ(second.body["digest"], first.body["digest"]);
   EXPECT_EQ(second.body["typedData"]["message"]["timestamp"], kNow);
-  EXPECT_EQ(t.h.count("SELECT COUNT(*) FROM log_leaves"), 1);
+  EXPECT_EQ(t.h.count("SELECT COUNT(*) FROM log_leaves"), 2);  // this episode's and the second's own
 }
 
 // The first instance's attempt reserved and stopped (its key failed): the second signs that reservation.
 TEST(PipelineAccept, SecondInstanceCompletesTheFirstInstancesReservation) {
   TwoInstances t;
+  ASSERT_NO_FATAL_FAILURE(t.find_the_timestamp_read());
   const json req = t.h.request(walk_csv(70));
   auto keyless = t.h.make_pipeline(OracleSigner::from_keys({}));
   Answer first;
   t.meanwhile = [&] { first = keyless->submit_episode(req); };
   const Answer second = t.second->submit_episode(req);
+  ASSERT_TRUE(t.meanwhile_ran);
   ASSERT_EQ(first.status, 500) << first.body.dump();
   ASSERT_EQ(second.status, 201) << second.body.dump();
   const auto reserved =
