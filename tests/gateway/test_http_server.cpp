@@ -142,7 +142,11 @@ TEST_F(HttpServerTest, UnknownPathIs404AndWrongMethodIs405) {
   auto c = client();
   expect_error(c.get("/v1/nothing"), 404, "not_found", "path");
   expect_error(c.request("DELETE", "/v1/log/checkpoint"), 405, "method_not_allowed", "method");
-  expect_error(c.get("/v1/claims"), 405, "method_not_allowed", "method");
+  const auto claims = c.get("/v1/claims");
+  expect_error(claims, 405, "method_not_allowed", "method");
+  EXPECT_EQ(claims.headers.at("Allow"), "POST");  // RFC 9110 §15.5.6
+  EXPECT_EQ(c.request("DELETE", "/healthz").headers.at("Allow"), "GET, HEAD");
+  EXPECT_EQ(c.get("/v1/nothing").headers.count("Allow"), 0u);
 }
 
 TEST_F(HttpServerTest, HealthzAndMetricsOnOneKeepAliveConnection) {

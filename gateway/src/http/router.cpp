@@ -98,7 +98,10 @@ std::variant<const Route*, Answer> Router::match(Request& req) const {
   if (allowed.empty()) return error_answer(404, "not_found", "no endpoint at " + req.path, "path");
   std::ostringstream list;
   for (std::size_t i = 0; i < allowed.size(); ++i) list << (i ? ", " : "") << allowed[i];
-  return error_answer(405, "method_not_allowed", req.method + " is not allowed here; allowed: " + list.str(), "method");
+  // RFC 9110 §15.5.6: a 405 carries Allow; the detail says the same for a reader of the body.
+  Answer a = error_answer(405, "method_not_allowed", req.method + " is not allowed here; allowed: " + list.str(), "method");
+  a.allow = list.str();
+  return a;
 }
 
 }  // namespace han::gateway::http

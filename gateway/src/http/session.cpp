@@ -125,6 +125,7 @@ class Session : public std::enable_shared_from_this<Session> {
       res_.body() = a.body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     }
     if (a.retry_after_s) res_.set(bhttp::field::retry_after, std::to_string(*a.retry_after_s));
+    if (a.allow) res_.set(bhttp::field::allow, *a.allow);
     if (ctx_.draining) keep_alive_ = false;
     res_.keep_alive(keep_alive_);
     // Says when an idle connection will be dropped, so that clients do not reuse it just as it closes.

@@ -15,6 +15,7 @@ struct Answer {
   int status = 200;
   nlohmann::json body = nlohmann::json::object();
   std::optional<unsigned> retry_after_s;  ///< sent as `Retry-After` (429/503)
+  std::optional<std::string> allow = std::nullopt;  ///< sent as `Allow` (405: the methods the path serves)
 };
 
 /// `{error, detail, field}` with `status`.
