@@ -11,7 +11,8 @@ info:
     A key over its rate limit is answered 429 `rate_limited` from the request's header, before the body is
     read (each request of a key costs one token; a refused body still to come closes the connection).
     Every GET path also answers HEAD (RFC 9110 §9.3.2): the GET answer's status and headers, Content-Length
-    that of the GET body, and no body; any other method on a known path is 405 `method_not_allowed`.
+    that of the GET body, and no body; any other method on a known path is 405 `method_not_allowed`
+    with an `Allow` header listing the path's methods.
 servers:
   - url: http://127.0.0.1:8740
 components:
