@@ -118,7 +118,11 @@ Result<validator::Motion> motion(const json& body, const RequestLimits& l) {
     const std::string base = has_json ? "motion" : "motionCsv";
     const std::string field = e.field == "fps" ? (has_json ? "motion.fps" : "fps")
                               : e.field.empty() ? base : base + "." + e.field;
-    return make_error(e.code, e.detail, field);
+    // An episode over the limit is not wrong, only long: say how to submit it (docs/validator.md).
+    const std::string hint = e.code == "motion_too_long"
+                                 ? "; cut it into segments (hanctl segment FILE --out DIR) and submit each"
+                                 : "";
+    return make_error(e.code, e.detail + hint, field);
   }
   return m;
 }

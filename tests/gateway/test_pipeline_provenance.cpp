@@ -1,6 +1,8 @@
 // SPEC §2 steps 1–3 refusals: each answers its 4xx with {error, detail, field} and records nothing. One
 // accepted episode (a short clip, one gate run) lets in-window requests show that they pass: they reach the
 // duplicate answer (200) without another gate run.
+#include <algorithm>
+
 #include "pipeline_fixture.h"
 
 using namespace han;
@@ -135,6 +137,18 @@ TEST_F(Provenance, ParseAndHashErrorsNameTheField) {
   expect_refused(with("episodeHash", Bytes32{}.hex()), 400, "episode_hash_mismatch", "episodeHash");
   expect_refused(with("motionCsv", csv + "1,2,3\n"), 400, "motion_column_count");
   expect_refused(json::array(), 400, "invalid_field");
+}
+
+// Over episodes.max_duration_s the refusal says how to submit it: in segments.
+TEST_F(Provenance, TooLongAnEpisodeIsRefusedWithHowToSegmentIt) {
+  std::string long_csv;
+  while (std::count(long_csv.begin(), long_csv.end(), '\n') <= 10 * h->config.episodes.max_duration_s + 1) long_csv += csv;
+  json req = h->request(csv);
+  req["motionCsv"] = long_csv;
+  req["fps"] = 10;
+  expect_refused(req, 400, "motion_too_long", "motionCsv.frames");
+  const Answer a = h->pipeline->submit_episode(req);
+  EXPECT_NE(a.body.value("detail", "").find("hanctl segment"), std::string::npos) << a.body.dump();
 }
 
 TEST_F(Provenance, EmbeddingAboveTheConfiguredDimension) {
