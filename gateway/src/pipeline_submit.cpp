@@ -59,15 +59,31 @@ registry::GateMetrics metrics_of(const validator::GateResult& g) {
   return {g.survived, g.tracked_s, g.mpjpe_mm, g.foot_skate_cm_s, g.residual_g_mean, g.assist_g_mean};
 }
 
-// The gate metrics as a reservation keeps them. A non-finite number is written as null (JSON has no NaN)
-// and read back as NaN, so what is recorded on a retry is what the first attempt would have recorded.
+// A metric as the reservation keeps it: JSON has no NaN or infinity (nlohmann writes null for both), so
+// those are kept as the words JavaScript prints for them, and a retry records exactly the first value.
+json metric_json(double x) {
+  if (std::isfinite(x)) return x;
+  if (std::isnan(x)) return "NaN";
+  return x > 0 ? "Infinity" : "-Infinity";
+}
+
+std::optional<double> metric_of(const json& v) {
+  if (v.is_number()) return v.get<double>();
+  if (v.is_null() || v == "NaN") return std::numeric_limits<double>::quiet_NaN();  // null: the first form
+  if (v == "Infinity") return std::numeric_limits<double>::infinity();
+  if (v == "-Infinity") return -std::numeric_limits<double>::infinity();
+  return std::nullopt;
+}
+
+// The gate metrics as a reservation keeps them, so that what is recorded on a retry is what the first
+// attempt would have recorded.
 json reserved_metrics_json(const registry::GateMetrics& m) {
   return {{"survived", m.survived},
-          {"trackedS", m.tracked_s},
-          {"mpjpeMm", m.mpjpe_mm},
-          {"footSkateCmS", m.foot_skate_cm_s},
-          {"residualFraction", m.residual_fraction},
-          {"assistFraction", m.assist_fraction}};
+          {"trackedS", metric_json(m.tracked_s)},
+          {"mpjpeMm", metric_json(m.mpjpe_mm)},
+          {"footSkateCmS", metric_json(m.foot_skate_cm_s)},
+          {"residualFraction", metric_json(m.residual_fraction)},
+          {"assistFraction", metric_json(m.assist_fraction)}};
 }
 
 std::optional<registry::GateMetrics> reserved_metrics_of(const json& j) {
@@ -78,8 +94,9 @@ std::optional<registry::GateMetrics> reserved_metrics_of(const json& j) {
                             std::pair{"footSkateCmS", &m.foot_skate_cm_s},
                             std::pair{"residualFraction", &m.residual_fraction},
                             std::pair{"assistFraction", &m.assist_fraction}}) {
-    if (!j.contains(key) || !(j[key].is_number() || j[key].is_null())) return std::nullopt;
-    *field = j[key].is_null() ? std::numeric_limits<double>::quiet_NaN() : j[key].get<double>();
+    const auto value = j.contains(key) ? metric_of(j[key]) : std::nullopt;
+    if (!value) return std::nullopt;
+    *field = *value;
   }
   return m;
 }
@@ -235,14 +252,14 @@ std::optional<std::string> differing_field(const eip712::MotionAttestation& att,
 }
 
 // The reserved gate metrics put back into `a`, and the submitted physics compared with the reserved
-// attestation's. A reservation made before the message kept metrics leaves this run's (the same whenever
-// the gate's validatorId is the reserved one).
+// attestation's (what is signed, whichever run the metrics come from). A reservation made before the
+// message kept metrics leaves this run's (the same whenever the gate's validatorId is the reserved one).
 Status restore_metrics(Assessed& a, const json& doc, const eip712::MotionAttestation& att) {
+  a.flags = compare_physics(a.request.physics, att.physics);
   if (!doc.contains("metrics")) return ok_status();
   auto metrics = reserved_metrics_of(doc["metrics"]);
   if (!metrics) return make_error("reservation_unreadable", "the signing reservation's metrics cannot be read", "digest");
   a.metrics = *metrics;
-  a.flags = compare_physics(a.request.physics, att.physics);
   return ok_status();
 }
 

@@ -136,6 +136,14 @@ struct PipelineHarness {
     return v;
   }
   std::int64_t count(const std::string& sql) const { return first_value<sqlite3_int64>(sql, sqlite3_column_int64, -1); }
+  /// Runs `sql` on the database behind the registry's back (a row as an older version left it); true on success.
+  bool exec(const std::string& sql) const {
+    sqlite3* db = nullptr;
+    sqlite3_open_v2(dir.file("r.db").c_str(), &db, SQLITE_OPEN_READWRITE, nullptr);
+    const bool ok = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK;
+    sqlite3_close(db);
+    return ok;
+  }
   double real(const std::string& sql) const {
     return first_value(sql, sqlite3_column_double, std::numeric_limits<double>::quiet_NaN());
   }

@@ -1,6 +1,9 @@
 // The episode pipeline end to end on the real gate and a real SQLite file: accept, duplicate, signing
 // record (retry after an interrupted attempt, conflicting digest), rejection, over capacity.
 #include <algorithm>
+#include <functional>
+#include <limits>
+#include <optional>
 #include <thread>
 
 #include "han/registry/merkle.h"
@@ -148,40 +151,84 @@ validator::GateResult gate_run(const validator::Gate& gate, const std::string& c
   return gate.run(validator::parse_motion_csv(csv, 30, validator::MotionLimits{}).value(), options).value();
 }
 
-// The first attempt reserved its attestation and failed; the operator then reconfigured the gate. The retry
-// signs the reserved attestation (the old validatorId) and records the metrics of the run it was derived
-// from, the ones an auditor re-running that validatorId gets, not the new gate's; the submitted physics
-// are compared with the signed ones too.
-TEST(PipelineAccept, RetryOnAReconfiguredGateRecordsTheReservedRunsMetrics) {
+// The first attempt reserved its attestation and failed; the operator then reconfigured the gate: the
+// reservation, the request (its submitted physics those of the reserved run) and the reconfigured pipeline.
+struct ReservedThenReconfigured {
   PipelineHarness h;
-  const std::string csv = walk_csv(72);
-  const auto gate = reconfigured_gate();
-  const validator::GateResult before = gate_run(*shared_gate(), csv), after = gate_run(*gate, csv);
-  ASSERT_NE(before.validator_id, after.validator_id);
-  ASSERT_NE(before.mpjpe_mm, after.mpjpe_mm) << "the two gates must disagree for this test to mean anything";
-  json req = h.request(csv);
-  req["physics"] = physics_json(eip712::PhysicsMetrics::from_gate(before.survived, before.tracked_s, before.mpjpe_mm,
-                                                                  before.foot_skate_cm_s, before.residual_g_mean,
-                                                                  before.assist_g_mean));
-  ASSERT_EQ(h.make_pipeline(OracleSigner::from_keys({}))->submit_episode(req).status, 500);
-  const auto reserved =
-      h.registry->signing_reservation(registry::SigningKind::attestation, csv_hash(csv).view()).value();
-  ASSERT_TRUE(reserved.has_value());
+  std::string csv = walk_csv(72);
+  std::shared_ptr<const validator::Gate> gate = reconfigured_gate();
+  validator::GateResult before = gate_run(*shared_gate(), csv);
+  json req;
+  std::optional<registry::SigningReservation> reserved;
 
-  h.now += 120;
-  auto upgraded = Pipeline::create({h.config, h.registry, gate, h.signer, [&h] { return h.now; }}).value();
-  const Answer retry = upgraded->submit_episode(req);
+  ReservedThenReconfigured() {
+    const validator::GateResult after = gate_run(*gate, csv);
+    EXPECT_NE(before.validator_id, after.validator_id);
+    EXPECT_NE(before.mpjpe_mm, after.mpjpe_mm) << "the two gates must disagree for this test to mean anything";
+    req = h.request(csv);
+    req["physics"] = physics_json(eip712::PhysicsMetrics::from_gate(before.survived, before.tracked_s, before.mpjpe_mm,
+                                                                    before.foot_skate_cm_s, before.residual_g_mean,
+                                                                    before.assist_g_mean));
+    EXPECT_EQ(h.make_pipeline(OracleSigner::from_keys({}))->submit_episode(req).status, 500);
+    reserved = h.registry->signing_reservation(registry::SigningKind::attestation, csv_hash(csv).view()).value();
+    EXPECT_TRUE(reserved.has_value());
+    h.now += 120;
+  }
+  // The reservation's message with `edit` applied, written back as an older version (or a bug) left it.
+  void rewrite_message(const std::function<void(json&)>& edit) {
+    json doc = json::parse(reserved->message);
+    edit(doc);
+    std::string text = doc.dump();
+    for (std::size_t at = 0; (at = text.find('\'', at)) != std::string::npos; at += 2) text.insert(at, "'");
+    ASSERT_TRUE(h.exec("UPDATE signing_record SET message = '" + text + "'"));
+  }
+  Answer retry() {
+    auto upgraded = Pipeline::create({h.config, h.registry, gate, h.signer, [this] { return h.now; }}).value();
+    return upgraded->submit_episode(req);
+  }
+  std::int64_t physics_flags() const {
+    return h.count("SELECT COUNT(*) FROM episodes WHERE reasons LIKE '%submitted_physics_differs%'");
+  }
+};
+
+// The retry signs the reserved attestation (the old validatorId) and records the metrics of the run it
+// was derived from, the ones an auditor re-running that validatorId gets, not the new gate's; the
+// submitted physics are compared with the signed ones too.
+TEST(PipelineAccept, RetryOnAReconfiguredGateRecordsTheReservedRunsMetrics) {
+  ReservedThenReconfigured t;
+  const Answer retry = t.retry();
   ASSERT_EQ(retry.status, 201) << retry.body.dump();
-  EXPECT_EQ(retry.body["digest"], reserved->digest.hex());
-  EXPECT_EQ(retry.body["typedData"]["message"]["validatorId"], before.validator_id.hex());
-  EXPECT_EQ(retry.body["metrics"], req["physics"]);
-  EXPECT_EQ(h.real("SELECT tracked_s FROM episodes"), before.tracked_s);
-  EXPECT_EQ(h.real("SELECT mpjpe_mm FROM episodes"), before.mpjpe_mm);
-  EXPECT_EQ(h.real("SELECT foot_skate_cm_s FROM episodes"), before.foot_skate_cm_s);
-  EXPECT_EQ(h.real("SELECT residual_fraction FROM episodes"), before.residual_g_mean);
-  EXPECT_EQ(h.real("SELECT assist_fraction FROM episodes"), before.assist_g_mean);
-  EXPECT_EQ(h.count("SELECT survived FROM episodes"), before.survived ? 1 : 0);
-  EXPECT_EQ(h.count("SELECT COUNT(*) FROM episodes WHERE reasons LIKE '%submitted_physics_differs%'"), 0);
+  EXPECT_EQ(retry.body["digest"], t.reserved->digest.hex());
+  EXPECT_EQ(retry.body["typedData"]["message"]["validatorId"], t.before.validator_id.hex());
+  EXPECT_EQ(retry.body["metrics"], t.req["physics"]);
+  EXPECT_EQ(t.h.real("SELECT tracked_s FROM episodes"), t.before.tracked_s);
+  EXPECT_EQ(t.h.real("SELECT mpjpe_mm FROM episodes"), t.before.mpjpe_mm);
+  EXPECT_EQ(t.h.real("SELECT foot_skate_cm_s FROM episodes"), t.before.foot_skate_cm_s);
+  EXPECT_EQ(t.h.real("SELECT residual_fraction FROM episodes"), t.before.residual_g_mean);
+  EXPECT_EQ(t.h.real("SELECT assist_fraction FROM episodes"), t.before.assist_g_mean);
+  EXPECT_EQ(t.h.count("SELECT survived FROM episodes"), t.before.survived ? 1 : 0);
+  EXPECT_EQ(t.physics_flags(), 0);
+}
+
+// A reservation that kept no metrics (before they were kept) records this run's, but the submitted
+// physics are still compared with the signed ones, not with this run's.
+TEST(PipelineAccept, RetryOfAReservationWithoutMetricsComparesWithTheSignedPhysics) {
+  ReservedThenReconfigured t;
+  t.rewrite_message([](json& doc) { doc.erase("metrics"); });
+  const Answer retry = t.retry();
+  ASSERT_EQ(retry.status, 201) << retry.body.dump();
+  EXPECT_EQ(retry.body["digest"], t.reserved->digest.hex());
+  EXPECT_EQ(t.physics_flags(), 0);
+}
+
+// A non-finite metric is kept as a word (JSON has no NaN or infinity) and recorded as that number.
+TEST(PipelineAccept, ReservedMetricsKeepNonFiniteValues) {
+  ReservedThenReconfigured t;
+  t.rewrite_message([](json& doc) { doc["metrics"]["footSkateCmS"] = "Infinity"; });
+  const Answer retry = t.retry();
+  ASSERT_EQ(retry.status, 201) << retry.body.dump();
+  EXPECT_EQ(t.h.real("SELECT foot_skate_cm_s FROM episodes"), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(t.h.real("SELECT mpjpe_mm FROM episodes"), t.before.mpjpe_mm);
 }
 
 // A retry with other scores, or another contributor's request, for an episode reserved: 409 naming the field.
