@@ -1,15 +1,21 @@
 // hanctl hash-motion: the SPEC §4.1 episodeHash of a motion file, validated as the gateway would.
 // hanctl segment: a long episode cut into consecutive segments to submit one by one (docs/validator.md,
 // "What the gate should do with a long real episode that stumbles once").
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -56,6 +62,9 @@ void run_hash_motion(const HashMotionOptions& o) {
             << "}\n";
 }
 
+// config/gateway.toml's episodes.max_duration_s, as shipped (a gateway may set another).
+constexpr double kDefaultMaxEpisodeS = 300.0;
+
 struct SegmentOptions {
   std::string file;
   std::string out;
@@ -66,8 +75,53 @@ struct SegmentOptions {
   bool json = false;
 };
 
-// Every segment is written before anything is printed, and none over an existing file: a second run
-// into the same folder fails instead of mixing two cuts.
+// What was written; a CSV keeps no frame rate, so the text says it (the hash is of that rate), and a
+// segment longer than a default gateway takes is pointed out.
+void print_segments(const nlohmann::json& rows, bool as_json) {
+  if (as_json) {
+    std::cout << rows.dump() << "\n";
+    return;
+  }
+  bool over = false;
+  for (const auto& r : rows) {
+    const double duration = r["duration_s"].get<double>();
+    over = over || duration > kDefaultMaxEpisodeS;
+    std::cout << r["file"].get<std::string>() << " start " << r["start_s"].get<double>() << " s, " << duration
+              << " s at " << r["fps"].get<double>() << " fps, " << r["episode_hash"].get<std::string>() << "\n";
+  }
+  if (over)
+    std::cerr << "note: a segment is longer than " << kDefaultMaxEpisodeS
+              << " s, which a gateway on its default episodes.max_duration_s refuses\n";
+}
+
+// The segments' file names: FILE's stem, _ and an index wide enough that they sort in order.
+std::vector<std::string> segment_names(const std::string& stem, std::size_t count, const std::string& ext) {
+  const int width = std::max<int>(3, static_cast<int>(std::to_string(count > 0 ? count - 1 : 0).size()));
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < count; ++k) {
+    std::ostringstream name;
+    name << stem << "_" << std::setw(width) << std::setfill('0') << k << ext;
+    names.push_back(name.str());
+  }
+  return names;
+}
+
+// A new file, never through a link nor over a file that appeared since the names were checked.
+void write_new_file(const std::filesystem::path& path, const std::string& text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) throw ExitError{1, "cannot create " + path.string() + ": " + std::strerror(errno)};
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n <= 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+  const bool ok = done == text.size() && ::close(fd) == 0;
+  if (!ok) throw ExitError{1, "cannot write " + path.string()};
+}
+
+// Each segment of an episode as a motion file under `out`. No name may exist yet (a link included): a
+// second cut into the same folder fails before writing anything, instead of mixing two cuts.
 void run_segment(const SegmentOptions& o) {
   namespace hv = han::validator;
   namespace fs = std::filesystem;
@@ -79,30 +133,25 @@ void run_segment(const SegmentOptions& o) {
   const auto in_format = format_option(o.format);
   const hv::Motion m = read_motion(o.file, in_format, o.fps, limits);
   const bool csv = in_format ? *in_format == hv::MotionFormat::csv : fs::path(o.file).extension() == ".csv";
+  const auto segments = hv::cut_windows(m, o.seconds, hv::ShortRemainder::join);
+  const auto names = segment_names(fs::path(o.file).stem().string(), segments.size(), csv ? ".csv" : ".json");
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) throw ExitError{1, "cannot create " + o.out + ": " + ec.message()};
+  for (const auto& name : names) {
+    if (fs::exists(fs::symlink_status(fs::path(o.out) / name)))
+      throw ExitError{1, (fs::path(o.out) / name).string() + " exists: segment into an empty folder"};
+  }
   nlohmann::json rows = nlohmann::json::array();
-  int k = 0;
-  for (const auto& [start_s, segment] : hv::cut_windows(m, o.seconds, hv::ShortRemainder::join)) {
-    std::ostringstream name;
-    name << fs::path(o.file).stem().string() << "_" << std::setw(3) << std::setfill('0') << k++ << (csv ? ".csv" : ".json");
-    const fs::path path = fs::path(o.out) / name.str();
-    if (fs::exists(path)) throw ExitError{1, path.string() + " exists: segment into an empty folder"};
-    std::ofstream f(path, std::ios::binary);
-    f << (csv ? hv::write_motion_csv(segment) : hv::write_motion_json(segment));
-    if (!f.flush()) throw ExitError{1, "cannot write " + path.string()};
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const auto& [start_s, segment] = segments[k];
+    const fs::path path = fs::path(o.out) / names[k];
+    write_new_file(path, csv ? hv::write_motion_csv(segment) : hv::write_motion_json(segment));
     rows.push_back({{"file", path.string()}, {"start_s", start_s}, {"duration_s", segment.duration_s()},
-                    {"frames", segment.frames.size()}, {"episode_hash", hv::episode_hash(segment).hex()}});
+                    {"fps", segment.fps}, {"frames", segment.frames.size()},
+                    {"episode_hash", hv::episode_hash(segment).hex()}});
   }
-  if (o.json) {
-    std::cout << rows.dump() << "\n";
-    return;
-  }
-  for (const auto& r : rows) {
-    std::cout << r["file"].get<std::string>() << " start " << r["start_s"].get<double>() << " s, "
-              << r["duration_s"].get<double>() << " s, " << r["episode_hash"].get<std::string>() << "\n";
-  }
+  print_segments(rows, o.json);
 }
 
 void register_segment_command(CLI::App& app) {
@@ -119,7 +168,7 @@ void register_segment_command(CLI::App& app) {
       ->check(CLI::IsMember({"json", "csv"}));
   cmd->add_option("--fps", opts->fps, "Frame rate of a CSV file (default 30); for JSON it must match the file");
   cmd->add_option("--joints", opts->joints, "Expected joint count (the robot's; default 29)");
-  cmd->add_flag("--json", opts->json, "Print one JSON array: file, start_s, duration_s, frames, episode_hash");
+  cmd->add_flag("--json", opts->json, "Print one JSON array: file, start_s, duration_s, fps, frames, episode_hash");
   cmd->callback([opts] { run_segment(*opts); });
 }
 

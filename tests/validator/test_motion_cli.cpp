@@ -120,6 +120,25 @@ TEST_F(SegmentCli, CutsALongEpisodeIntoSegmentsThatLoseNoFrame) {
   const CliRun again = run(csv.string() + " --fps 10 --seconds 300 --out " + (dir_ / "seg").string());
   EXPECT_NE(again.code, 0);
   EXPECT_NE(again.err.find("exists"), std::string::npos) << again.err;
+  // The text says each segment's frame rate (a CSV keeps none) and that 429.9 s is over a default gateway.
+  const CliRun text = run(csv.string() + " --fps 10 --seconds 300 --out " + (dir_ / "text").string());
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("at 10 fps"), std::string::npos) << text.out;
+  EXPECT_NE(text.err.find("longer than 300 s"), std::string::npos) << text.err;
+}
+
+// A name already taken, even by a dangling link, stops the cut before any segment is written: nothing is
+// written through the link, nothing is mixed with an earlier cut.
+TEST_F(SegmentCli, WritesNothingWhenANameIsTaken) {
+  const fs::path csv = dir_ / "m.csv";
+  std::ofstream(csv) << write_motion_csv(validate_motion(testing::synthetic_motion(100), {}).value());  // 3.3 s
+  fs::create_directories(dir_ / "o");
+  fs::create_symlink(dir_ / "elsewhere.csv", dir_ / "o" / "m_001.csv");
+  const CliRun r = run(csv.string() + " --seconds 1 --out " + (dir_ / "o").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("exists"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "m_000.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "elsewhere.csv"));
 }
 
 TEST_F(SegmentCli, RefusesALengthOrAMotionItCannotUse) {
