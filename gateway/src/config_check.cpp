@@ -85,6 +85,22 @@ Status check_quorum_config(const QuorumConfig& q) {
   return ok_status();
 }
 
+// A page of quorum.page_entries entries must fit this node's server.max_body_bytes (a co-signer with the
+// same config takes it): 70 bytes of JSON per 0x-hex digest ("0x" + 64 hex, quotes, comma), plus the
+// envelope: the checkpoint's typed data (about 1 KiB) and a consistency proof (≤ 64 digests at any real
+// size), 8 KiB in all.
+constexpr std::uint64_t kPageEntryBytes = 70, kPageEnvelopeBytes = 8192;
+
+Status check_page_fits_body(const GatewayConfig& c) {
+  const std::uint64_t body = c.server.max_body_bytes;
+  const std::uint64_t fits = body > kPageEnvelopeBytes ? (body - kPageEnvelopeBytes) / kPageEntryBytes : 0;
+  if (c.quorum.page_entries <= fits) return ok_status();
+  return invalid_config("quorum.page_entries", std::to_string(c.quorum.page_entries) +
+                                                   " entries a request do not fit server.max_body_bytes (" +
+                                                   std::to_string(body) + "): at most " + std::to_string(fits) +
+                                                   " (about 70 bytes an entry plus 8 KiB), or a larger body limit");
+}
+
 }  // namespace
 
 Status check_gateway_config(const GatewayConfig& c) {
@@ -97,7 +113,8 @@ Status check_gateway_config(const GatewayConfig& c) {
   }
   if (auto q = check_quality(c.quality); !q) return q;
   if (auto q = check_quorum_config(c.quorum); !q) return q;
-  return check_limits(c);
+  if (auto l = check_limits(c); !l) return l;
+  return check_page_fits_body(c);
 }
 
 }  // namespace han::gateway

@@ -13,17 +13,40 @@ namespace {
 
 using nlohmann::json;
 
+// A co-signer's answer is input like any other: every field is type-checked, so a malformed or hostile
+// refusal is reported as one and never throws (an exception here would leave the checkpoint timer).
+std::string string_of(const json& j, const char* key) {
+  if (!j.is_object()) return {};
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+std::optional<std::uint64_t> number_of(const json& j, const char* key) {
+  if (!j.is_object()) return std::nullopt;
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number_unsigned()) return std::nullopt;
+  return it->get<std::uint64_t>();
+}
+
+std::string dump_of(const json& j, const char* key) {
+  const auto it = j.find(key);
+  return it == j.end() ? "null" : it->dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::string difference_text(const json& d) {
+  if (!d.is_object()) return "";
+  return " (" + string_of(d, "field") + ": leader " + dump_of(d, "leader") + ", co-signer " + dump_of(d, "cosigner") + ")";
+}
+
 std::string refusal_of(const std::string& url, const chain::HttpResponse& res) {
   const json body = json::parse(res.body, nullptr, false);
-  if (!body.is_object() || !body.contains("error")) return url + ": HTTP " + std::to_string(res.status);
-  std::string text = url + ": " + body["error"].get<std::string>();
-  if (body.contains("differences") && body["differences"].is_array()) {
-    for (const auto& d : body["differences"]) {
-      text += " (" + d.value("field", "") + ": leader " + d.value("leader", json()).dump() + ", co-signer " +
-              d.value("cosigner", json()).dump() + ")";
-    }
-  } else if (body.contains("detail") && body["detail"].is_string()) {
-    text += " (" + body["detail"].get<std::string>() + ")";
+  const std::string code = string_of(body, "error");
+  if (code.empty()) return url + ": HTTP " + std::to_string(res.status);
+  std::string text = url + ": " + code;
+  if (const auto diffs = body.find("differences"); diffs != body.end() && diffs->is_array()) {
+    for (const auto& d : *diffs) text += difference_text(d);
+  } else if (const std::string detail = string_of(body, "detail"); !detail.empty()) {
+    text += " (" + detail + ")";
   }
   return text;
 }
@@ -43,14 +66,14 @@ Result<json> entries_from(const registry::Registry& reg, std::uint64_t start, st
 
 // The co-signer's number `key` in a refusal whose error is `code` (entries_missing → holds,
 // too_many_entries → limit), if it says one.
-std::optional<std::uint64_t> refusal_number(const json& refused, const std::string& code, const std::string& key) {
-  if (!refused.is_object() || refused.value("error", "") != code) return std::nullopt;
-  if (!refused.contains(key) || !refused[key].is_number_unsigned()) return std::nullopt;
-  return refused[key].get<std::uint64_t>();
+std::optional<std::uint64_t> refusal_number(const json& refused, const std::string& code, const char* key) {
+  if (string_of(refused, "error") != code) return std::nullopt;
+  return number_of(refused, key);
 }
 
 // A refusal that says where to go on from: a co-signer holding fewer leaves than `start` (a restart, a new
-// node, a lost disk), or taking smaller pages than `page`. False: nothing to go on with.
+// node, a lost disk), taking smaller pages than `page`, or whose body limit (server.max_body_bytes, not
+// said in a 413 body_too_large) the page passed: halved until one fits. False: nothing to go on with.
 bool resume_point(const json& refused, std::uint64_t& start, std::uint64_t& page) {
   if (auto holds = refusal_number(refused, "entries_missing", "holds"); holds && *holds < start) {
     start = *holds;
@@ -60,11 +83,33 @@ bool resume_point(const json& refused, std::uint64_t& start, std::uint64_t& page
     page = *limit;
     return true;
   }
+  if (string_of(refused, "error") == "body_too_large" && page > 1) {
+    page /= 2;
+    return true;
+  }
   return false;
 }
 
 // The router of a co-signer of the previous version, which has no /v1/cosign/entries.
-bool no_such_endpoint(const json& refused) { return refused.is_object() && refused.value("error", "") == "not_found"; }
+bool no_such_endpoint(const json& refused) { return string_of(refused, "error") == "not_found"; }
+
+// Past quorum.timeout_ms: this co-signer counts as a refusal; what it stored stays, the next checkpoint
+// goes on from there.
+std::string catching_up(const std::string& url, std::uint64_t holds, std::uint64_t tree, const std::string& last) {
+  std::string text = url + ": catching up (holds " + std::to_string(holds) + " of " + std::to_string(tree) +
+                     " entries, quorum.timeout_ms passed), goes on at the next checkpoint";
+  return last.empty() ? text : text + "; last: " + last;
+}
+
+// One co-signer's answer; an exception (a bug, no memory) is its refusal, never the caller's.
+std::variant<Signature, std::string> answer_of(std::future<std::variant<Signature, std::string>>& f,
+                                               const std::string& url) {
+  try {
+    return f.get();
+  } catch (const std::exception& e) {
+    return url + ": failed (" + e.what() + ")";
+  }
+}
 
 }  // namespace
 
@@ -90,20 +135,27 @@ Result<std::shared_ptr<CosignClient>> CosignClient::create(const QuorumConfig& q
                                                          std::max<std::uint64_t>(q.page_entries, 1)));
 }
 
-Result<chain::HttpResponse> CosignClient::post(const Peer& peer, const std::string& path, const json& body) const {
+// Bounded by what is left until `deadline` (never more than timeout_ms), so that a co-signer's every
+// request together, pages, checkpoint and setbacks, takes timeout_ms at most.
+Result<chain::HttpResponse> CosignClient::post(const Peer& peer, const std::string& path, const json& body,
+                                               Deadline deadline) const {
+  // Rounded up: a request cut at the deadline is seen past it (a catch-up, not an unreachable co-signer).
+  const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+  if (left.count() <= 0) return make_error("http_unreachable", "quorum.timeout_ms passed", "url");
   auto url = chain::parse_http_url(peer.url);
   chain::HttpRequest req;
   req.method = "POST";
   req.target = url->target == "/" ? path : url->target + path;
   req.body = body.dump();
   req.bearer = peer.key;
-  req.timeout = std::chrono::milliseconds(timeout_ms_);
+  req.timeout = std::min(std::chrono::milliseconds(timeout_ms_), left);
   return chain::http_request(*url, req);
 }
 
 std::variant<Signature, std::string> CosignClient::ask(const Peer& peer, const std::string& path, const json& body,
-                                                       const Bytes32& digest, json* refusal_body) const {
-  auto res = post(peer, path, body);
+                                                       const Bytes32& digest, Deadline deadline,
+                                                       json* refusal_body) const {
+  auto res = post(peer, path, body, deadline);
   if (!res) return peer.url + ": unreachable (" + res.error().detail + ")";
   if (res->status != 200) {
     if (refusal_body) *refusal_body = json::parse(res->body, nullptr, false);
@@ -126,8 +178,8 @@ Collected CosignClient::gather(const Bytes32& digest,
   for (const auto& peer : peers_) pending.push_back(std::async(std::launch::async, one, std::cref(peer)));
   Collected out;
   std::vector<Signature> all;
-  for (auto& f : pending) {
-    auto r = f.get();
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    auto r = answer_of(pending[i], peers_[i].url);
     if (auto* s = std::get_if<Signature>(&r)) {
       all.push_back(*s);
     } else {
@@ -153,99 +205,121 @@ Collected CosignClient::attestation(const json& request, const json& device_bind
                      {"attestation", typed_data},
                      {"digest", digest.hex()},
                      {"novelty", novelty ? json(*novelty) : json(nullptr)}};
-  return gather(digest, [&](const Peer& p) { return ask(p, "/v1/cosign/attestation", body, digest); });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms_);
+  return gather(digest, [&](const Peer& p) { return ask(p, "/v1/cosign/attestation", body, digest, deadline); });
 }
 
-std::uint64_t CosignClient::known_size(const Peer& peer, std::uint64_t at_most) const {
+// Where one co-signer's catch-up stands during one checkpoint request.
+struct CosignClient::CatchUp {
+  std::uint64_t start;         ///< the leaves it holds
+  std::uint64_t page;          ///< entries per request it takes
+  Deadline deadline;  ///< timeout_ms after the first request
+  bool one_body = false;       ///< a co-signer of the previous version: the rest in the checkpoint request
+};
+
+CosignClient::Known CosignClient::known(const Peer& peer, std::uint64_t tree) const {
   std::lock_guard lock(mu_);
-  return std::min(known_size_[peer.url], at_most);
+  Known k = known_[peer.url];
+  return {std::min(k.size, tree), k.page == 0 ? page_entries_ : k.page};
 }
 
-void CosignClient::remember_size(const Peer& peer, std::uint64_t size) const {
+void CosignClient::remember(const Peer& peer, std::uint64_t size, std::uint64_t page) const {
   std::lock_guard lock(mu_);
-  known_size_[peer.url] = size;
+  known_[peer.url] = {size, page};
 }
 
 // One page [start, start + page) with the consistency proof from its end to the checkpoint's size; the
 // size the co-signer then holds, or why not (`refused`: its JSON refusal).
 std::variant<std::uint64_t, std::string> CosignClient::push_page(const Peer& peer, const registry::StoredCheckpoint& c,
                                                                  const json& typed_data, const registry::Registry& reg,
-                                                                 std::uint64_t start, std::uint64_t page,
-                                                                 json& refused) const {
-  const std::uint64_t end = start + page;
-  auto entries = entries_from(reg, start, end);
+                                                                 const CatchUp& at, json& refused) const {
+  const std::uint64_t end = at.start + at.page;
+  auto entries = entries_from(reg, at.start, end);
   if (!entries) return peer.url + ": " + entries.error().detail;
   auto proof = reg.consistency_proof(end, c.checkpoint.tree_size);
   if (!proof) return peer.url + ": " + proof.error().detail;
   json hashes = json::array();
   for (const auto& h : *proof) hashes.push_back(h.hex());
-  const json body = {{"checkpoint", typed_data}, {"digest", c.digest.hex()}, {"start", start},
+  const json body = {{"checkpoint", typed_data}, {"digest", c.digest.hex()}, {"start", at.start},
                      {"entries", std::move(*entries)}, {"consistency", std::move(hashes)}};
-  auto res = post(peer, "/v1/cosign/entries", body);
+  auto res = post(peer, "/v1/cosign/entries", body, at.deadline);
   if (!res) return peer.url + ": unreachable (" + res.error().detail + ")";
   const json answer = json::parse(res->body, nullptr, false);
   if (res->status != 200) {
     refused = answer;
     return refusal_of(peer.url, *res);
   }
-  if (!answer.is_object() || !answer.contains("holds") || !answer["holds"].is_number_unsigned() ||
-      answer["holds"].get<std::uint64_t>() <= start)
-    return peer.url + ": a page answered without progress";
-  return std::min(answer["holds"].get<std::uint64_t>(), c.checkpoint.tree_size);
+  const auto holds = number_of(answer, "holds");
+  if (!holds || *holds <= at.start) return peer.url + ": a page answered without progress";
+  return std::min(*holds, c.checkpoint.tree_size);
 }
 
-// The checkpoint with the entries [start, treeSize) in one body (at most a page, or a whole gap for a
-// co-signer of the previous version).
+// The pages before the checkpoint request, from where the co-signer is: "" once the rest fits one request
+// (or goes in one body to a co-signer of the previous version), else why not.
+std::string CosignClient::push_pages(const Peer& peer, const registry::StoredCheckpoint& c, const json& typed_data,
+                                     const registry::Registry& reg, CatchUp& at, json& refused) const {
+  const std::uint64_t tree = c.checkpoint.tree_size;
+  while (!at.one_body && tree - at.start > at.page) {
+    if (std::chrono::steady_clock::now() >= at.deadline) return catching_up(peer.url, at.start, tree, "");
+    auto r = push_page(peer, c, typed_data, reg, at, refused);
+    if (auto* holds = std::get_if<std::uint64_t>(&r)) {
+      remember(peer, at.start = *holds, at.page);
+      continue;
+    }
+    if (!no_such_endpoint(refused)) return std::get<std::string>(r);
+    at.one_body = true;
+  }
+  return "";
+}
+
+// The checkpoint with the entries [start, treeSize) in one body: at most a page, or for a co-signer of
+// the previous version the whole gap, as it takes nothing else, but never more than one log read
+// (kMaxLogEntries): a co-signer (or a proxy) answering 404 must not make the leader build the whole log.
 std::variant<Signature, std::string> CosignClient::propose_checkpoint(const Peer& peer,
                                                                       const registry::StoredCheckpoint& c,
                                                                       const json& typed_data,
                                                                       const registry::Registry& reg,
-                                                                      std::uint64_t start, json& refused) const {
-  auto entries = entries_from(reg, start, c.checkpoint.tree_size);
+                                                                      const CatchUp& at, json& refused) const {
+  const std::uint64_t gap = c.checkpoint.tree_size - at.start;
+  if (gap > registry::kMaxLogEntries)
+    return peer.url + ": no /v1/cosign/entries (a co-signer of the previous version) and " + std::to_string(gap) +
+           " entries behind, more than one body carries (" + std::to_string(registry::kMaxLogEntries) +
+           "): upgrade it to catch up";
+  auto entries = entries_from(reg, at.start, c.checkpoint.tree_size);
   if (!entries) return peer.url + ": " + entries.error().detail;
-  const json body = {{"checkpoint", typed_data}, {"digest", c.digest.hex()}, {"start", start},
+  const json body = {{"checkpoint", typed_data}, {"digest", c.digest.hex()}, {"start", at.start},
                      {"entries", std::move(*entries)}};
-  return ask(peer, "/v1/cosign/checkpoint", body, c.digest, &refused);
+  return ask(peer, "/v1/cosign/checkpoint", body, c.digest, at.deadline, &refused);
 }
 
 // From the size the co-signer is known to hold: a gap larger than a page goes first in pages (POST
 // /v1/cosign/entries; each is proven a prefix of the checkpoint's tree there and stored), then the
 // checkpoint with the rest. A refusal saying where the co-signer is (entries_missing with holds,
-// too_many_entries with its limit) is followed from there, a few times at most. A catch-up longer than
-// timeout_ms stops with what is stored and goes on at the next checkpoint, so one far-behind co-signer
-// delays a checkpoint by that much at most.
+// too_many_entries with its limit, body_too_large) is followed from there, a few times at most. Every
+// request, page, checkpoint and setback, fits in timeout_ms from the first: past it the co-signer counts
+// as a refusal with what it stored kept, so one far-behind or slow co-signer delays a checkpoint by that
+// much at most.
 std::variant<Signature, std::string> CosignClient::ask_checkpoint(const Peer& peer, const registry::StoredCheckpoint& c,
                                                                   const json& typed_data,
                                                                   const registry::Registry& reg) const {
   const std::uint64_t tree = c.checkpoint.tree_size;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms_);
-  std::uint64_t start = known_size(peer, tree), page = page_entries_;
-  bool one_body = false;  // a co-signer of the previous version: the whole gap in the checkpoint request
+  const Known k = known(peer, tree);
+  CatchUp at{k.size, k.page, std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms_)};
   for (int setbacks = 0; setbacks < 4; ++setbacks) {
     json refused;
-    std::string why;
-    while (!one_body && tree - start > page) {
-      if (std::chrono::steady_clock::now() > deadline)
-        return peer.url + ": catching up (holds " + std::to_string(start) + " of " + std::to_string(tree) +
-               " entries), goes on at the next checkpoint";
-      auto r = push_page(peer, c, typed_data, reg, start, page, refused);
-      if (auto* holds = std::get_if<std::uint64_t>(&r)) {
-        remember_size(peer, start = *holds);
-        continue;
-      }
-      why = std::get<std::string>(r);
-      one_body = no_such_endpoint(refused);
-      if (!one_body) break;
-    }
-    if (why.empty() || one_body) {
-      auto r = propose_checkpoint(peer, c, typed_data, reg, start, refused);
+    std::string why = push_pages(peer, c, typed_data, reg, at, refused);
+    if (why.empty()) {
+      if (std::chrono::steady_clock::now() >= at.deadline) return catching_up(peer.url, at.start, tree, "");
+      auto r = propose_checkpoint(peer, c, typed_data, reg, at, refused);
       if (std::holds_alternative<Signature>(r)) {
-        remember_size(peer, tree);
+        remember(peer, tree, at.page);
         return r;
       }
       why = std::get<std::string>(r);
     }
-    if (!resume_point(refused, start, page)) return why;
+    if (std::chrono::steady_clock::now() >= at.deadline) return catching_up(peer.url, at.start, tree, why);
+    if (!resume_point(refused, at.start, at.page)) return why;
+    remember(peer, at.start, at.page);  // a smaller page stays this co-signer's until a restart
   }
   return peer.url + ": the co-signer kept moving its position";
 }

@@ -7,6 +7,7 @@
 // signature of an unrecorded digest leaves this process.
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -63,25 +64,34 @@ class CosignClient {
   };
   CosignClient(registry::OracleSet set, Address own, std::vector<Peer> peers, unsigned timeout_ms,
                std::uint64_t page_entries);
+  struct CatchUp;  // cosign_client.cpp: one co-signer's position during one checkpoint request
+  struct Known {
+    std::uint64_t size = 0;  ///< the log size it holds
+    std::uint64_t page = 0;  ///< the entries per request it takes (0: page_entries)
+  };
+  using Deadline = std::chrono::steady_clock::time_point;
   /// One co-signer's answer: its signature when it counts, else the refusal text.
   /// `refusal_body`, when given, receives the JSON of a refusal (entries_missing says how much it holds).
   std::variant<Signature, std::string> ask(const Peer& peer, const std::string& path, const nlohmann::json& body,
-                                           const Bytes32& digest, nlohmann::json* refusal_body = nullptr) const;
-  /// One POST with the peer's key, bounded by timeout_ms.
-  Result<chain::HttpResponse> post(const Peer& peer, const std::string& path, const nlohmann::json& body) const;
+                                           const Bytes32& digest, Deadline deadline,
+                                           nlohmann::json* refusal_body = nullptr) const;
+  /// One POST with the peer's key, bounded by what is left until `deadline`.
+  Result<chain::HttpResponse> post(const Peer& peer, const std::string& path, const nlohmann::json& body,
+                                   Deadline deadline) const;
   std::variant<Signature, std::string> ask_checkpoint(const Peer& peer, const registry::StoredCheckpoint& c,
                                                       const nlohmann::json& typed_data,
                                                       const registry::Registry& reg) const;
+  std::string push_pages(const Peer& peer, const registry::StoredCheckpoint& c, const nlohmann::json& typed_data,
+                         const registry::Registry& reg, CatchUp& at, nlohmann::json& refused) const;
   std::variant<std::uint64_t, std::string> push_page(const Peer& peer, const registry::StoredCheckpoint& c,
                                                      const nlohmann::json& typed_data, const registry::Registry& reg,
-                                                     std::uint64_t start, std::uint64_t page,
-                                                     nlohmann::json& refused) const;
+                                                     const CatchUp& at, nlohmann::json& refused) const;
   std::variant<Signature, std::string> propose_checkpoint(const Peer& peer, const registry::StoredCheckpoint& c,
                                                           const nlohmann::json& typed_data,
-                                                          const registry::Registry& reg, std::uint64_t start,
+                                                          const registry::Registry& reg, const CatchUp& at,
                                                           nlohmann::json& refused) const;
-  std::uint64_t known_size(const Peer& peer, std::uint64_t at_most) const;
-  void remember_size(const Peer& peer, std::uint64_t size) const;
+  Known known(const Peer& peer, std::uint64_t tree) const;
+  void remember(const Peer& peer, std::uint64_t size, std::uint64_t page) const;
   /// Runs `one` for every peer in parallel; keeps the distinct counting signatures, in peer order.
   Collected gather(const Bytes32& digest,
                    const std::function<std::variant<Signature, std::string>(const Peer&)>& one) const;
@@ -92,7 +102,7 @@ class CosignClient {
   unsigned timeout_ms_;
   std::uint64_t page_entries_;  ///< quorum.page_entries: the most entries one request carries
   mutable std::mutex mu_;
-  mutable std::map<std::string, std::uint64_t> known_size_;  ///< per co-signer: the log size it holds
+  mutable std::map<std::string, Known> known_;  ///< per co-signer, in memory (from 0 after a restart)
 };
 
 }  // namespace han::gateway

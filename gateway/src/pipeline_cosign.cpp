@@ -311,7 +311,13 @@ Answer Pipeline::cosign_entries(const nlohmann::json& body) const {
 
   std::lock_guard lock(p.cosign_checkpoint_mu);
   CosignLog& held = *p.cosign_log;
-  if (auto refused = signed_other(p, c)) return *refused;
+  std::optional<registry::SigningReservation> earlier;
+  if (auto refused = signed_other(p, c, &earlier)) return *refused;
+  // As for the checkpoint itself: a page under a checkpoint of any timestamp would let a leader key
+  // append leaves under a fabricated tree whenever it likes, and no timestamp would date it.
+  if (!earlier) {
+    if (auto s = check_skew(p, c.checkpoint.timestamp); !s) return answer_error(s.error());
+  }
   auto fresh = unheld_leaves(held, c.start, c.entries);
   if (!fresh) return unheld_refusal(fresh.error(), held);
   if (!fresh->empty()) {

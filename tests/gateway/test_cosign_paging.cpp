@@ -5,12 +5,23 @@
 // checkpoint request, whose root the co-signer computes itself. A real leader pipeline (its CosignClient)
 // talks to a real co-signer server on loopback; the leader's log is filled straight through its registry
 // (no gate run), with a page of 8 entries and a 4 KiB body limit (about 50 entries in one body).
+#include <netinet/in.h>
+#include <poll.h>
+#include <sqlite3.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <thread>
 
 #include "cosign_client.h"
 #include "han/chain/http_client.h"
 #include "han/gateway/http/serve.h"
+#include "han/registry/merkle.h"
+#include "http/checkpoint_timer.h"
 #include "pipeline_fixture.h"
 
 using namespace han;
@@ -22,17 +33,93 @@ namespace {
 constexpr std::uint64_t kPage = 8;
 constexpr const char* kLeaderKey = "leader-ingest-key-0123456789abcdef";
 
-GatewayConfig paged_config() {
+GatewayConfig paged_config(std::uint64_t page_entries = kPage) {
   GatewayConfig c = test_config();
-  c.quorum.page_entries = kPage;
+  c.quorum.page_entries = page_entries;
   return c;
 }
+
+// A co-signer answering what `answer` says over a raw socket, one connection at a time: bytes no real
+// co-signer sends (wrong types, no JSON), as late as told.
+class FakeCosigner {
+ public:
+  struct Reply {
+    int status = 200;
+    std::string body;
+    std::chrono::milliseconds delay{0};
+  };
+  using Answerer = std::function<Reply(const std::string& target, const json& body)>;
+
+  explicit FakeCosigner(Answerer answer) : answer_(std::move(answer)) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof addr;
+    if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), len) != 0 || ::listen(fd_, 16) != 0 ||
+        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len) != 0)
+      throw std::runtime_error("fake co-signer: cannot listen");
+    port_ = ntohs(addr.sin_port);
+    thread_ = std::thread([this] { serve(); });
+  }
+  ~FakeCosigner() {
+    stop_ = true;
+    thread_.join();
+    ::close(fd_);
+  }
+  std::uint16_t port() const { return port_; }
+  std::size_t largest_body() const { return largest_; }
+
+ private:
+  void serve() {
+    while (!stop_) {
+      pollfd p{fd_, POLLIN, 0};
+      if (::poll(&p, 1, 20) <= 0) continue;
+      const int c = ::accept(fd_, nullptr, nullptr);
+      if (c < 0) continue;
+      answer_one(c);
+      ::close(c);
+    }
+  }
+  static std::size_t content_length(std::string head) {
+    std::transform(head.begin(), head.end(), head.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    const auto at = head.find("content-length:");
+    return at == std::string::npos ? 0 : std::stoull(head.substr(at + 15));
+  }
+  void answer_one(int c) {
+    std::string in;
+    std::size_t head_end = std::string::npos, want = 0;
+    char buf[65536];
+    while (head_end == std::string::npos || in.size() < want) {
+      const ssize_t n = ::recv(c, buf, sizeof buf, 0);
+      if (n <= 0) return;
+      in.append(buf, static_cast<std::size_t>(n));
+      if (head_end == std::string::npos && (head_end = in.find("\r\n\r\n")) != std::string::npos)
+        want = head_end + 4 + content_length(in.substr(0, head_end));
+    }
+    largest_ = std::max<std::size_t>(largest_, want - head_end - 4);
+    const std::string target = in.substr(in.find(' ') + 1, in.find(' ', in.find(' ') + 1) - in.find(' ') - 1);
+    const Reply r = answer_(target, json::parse(in.substr(head_end + 4), nullptr, false));
+    std::this_thread::sleep_for(r.delay);
+    const std::string out = "HTTP/1.1 " + std::to_string(r.status) + " X\r\nContent-Length: " +
+                            std::to_string(r.body.size()) + "\r\nConnection: close\r\n\r\n" + r.body;
+    ::send(c, out.data(), out.size(), MSG_NOSIGNAL);
+  }
+
+  Answerer answer_;
+  int fd_ = -1;
+  std::uint16_t port_ = 0;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::size_t> largest_{0};
+  std::thread thread_;
+};
 
 struct CosignPaging : ::testing::Test {
   std::unique_ptr<PipelineHarness> leader = std::make_unique<PipelineHarness>(paged_config());
   std::unique_ptr<PipelineHarness> cosigner = std::make_unique<PipelineHarness>(paged_config(), true);
   std::unique_ptr<http::Server> server;
   std::uint16_t port = 0;
+  std::shared_ptr<CosignClient> client;  // the leader's, once lead() made it
 
   void SetUp() override {
     ASSERT_TRUE(cosigner->registry->add_api_key("leader", registry::Role::ingest, kLeaderKey, kNow).ok());
@@ -63,18 +150,20 @@ struct CosignPaging : ::testing::Test {
     cosigner->pipeline = cosigner->make_pipeline(cosigner->signer, QuorumRole{nullptr, log});
     serve_cosigner();
   }
-  // The leader as a quorum leader, 2 of {leader, co-signer}, asking the co-signer's server.
-  void lead() {
+  // The leader as a quorum leader, 2 of {leader, co-signer}, asking the co-signer's server (or `to`).
+  void lead() { lead(port); }
+  void lead(std::uint16_t to) {
     const std::string key_file = leader->dir.file("cosigner.key");
     std::ofstream(key_file) << kLeaderKey;
     ::chmod(key_file.c_str(), 0600);
     QuorumConfig& q = leader->config.quorum;
     q.m = 2;
     q.oracles = {leader->oracle.address(), key_from_seed("cosigner").address()};
-    q.cosigners = {{"http://127.0.0.1:" + std::to_string(port), key_file}};
-    auto client = CosignClient::create(q, leader->oracle.address());
-    ASSERT_TRUE(client.ok()) << client.error().detail;
-    leader->pipeline = leader->make_pipeline(leader->signer, QuorumRole{*client, ""});
+    q.cosigners = {{"http://127.0.0.1:" + std::to_string(to), key_file}};
+    auto made = CosignClient::create(q, leader->oracle.address());
+    ASSERT_TRUE(made.ok()) << made.error().detail;
+    client = *made;
+    leader->pipeline = leader->make_pipeline(leader->signer, QuorumRole{client, ""});
   }
   // `n` more accepted episodes in the leader's log.
   void grow_log(std::uint64_t n) {
@@ -115,15 +204,63 @@ struct CosignPaging : ::testing::Test {
     return ::stat(cosigner->dir.file("cosigned_log.bin").c_str(), &st) == 0 ? static_cast<std::uint64_t>(st.st_size) / 32 : 0;
   }
   // A page [start, start + count) of the leader's checkpoint of size `tree`, as the leader sends it.
-  json page(std::uint64_t start, std::uint64_t count, std::uint64_t tree) const {
+  json page(std::uint64_t start, std::uint64_t count, std::uint64_t tree, std::uint64_t timestamp = kNow) const {
     const registry::Registry& reg = *leader->registry;
     const auto& domain = reg.config().domain;
-    const eip712::LogCheckpoint cp{tree, reg.log_root(tree).value(), kNow};
+    const eip712::LogCheckpoint cp{tree, reg.log_root(tree).value(), timestamp};
     json entries = json::array(), proof = json::array();
     for (const auto& e : reg.log_entries(start, count).value()) entries.push_back(e.hex());
     for (const auto& h : reg.consistency_proof(start + count, tree).value()) proof.push_back(h.hex());
     return {{"checkpoint", eip712::to_typed_data(cp, domain)}, {"digest", eip712::digest(cp, domain).hex()},
             {"start", start}, {"entries", entries}, {"consistency", proof}};
+  }
+  // `n` more leaves in the leader's log in one SQLite transaction (as log_store::append writes them, no
+  // episodes behind them): a log past one log read (kMaxLogEntries) in a second, not minutes.
+  void bulk_log(std::uint64_t n) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(leader->dir.file("r.db").c_str(), &db), SQLITE_OK);
+    sqlite3_busy_timeout(db, 10000);
+    std::vector<std::vector<Bytes32>> levels(64);
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(db, "SELECT level, hash FROM log_nodes ORDER BY level, idx", -1, &st, nullptr);
+    while (sqlite3_step(st) == SQLITE_ROW) {
+      Bytes32 h;
+      std::memcpy(h.bytes.data(), sqlite3_column_blob(st, 1), 32);
+      levels[static_cast<std::size_t>(sqlite3_column_int(st, 0))].push_back(h);
+    }
+    sqlite3_finalize(st);
+    ASSERT_EQ(sqlite3_exec(db, "BEGIN", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_stmt *leaf = nullptr, *node = nullptr;
+    sqlite3_prepare_v2(db, "INSERT INTO log_leaves(idx, digest, leaf_hash) VALUES(?1, ?2, ?3)", -1, &leaf, nullptr);
+    sqlite3_prepare_v2(db, "INSERT INTO log_nodes(level, idx, hash) VALUES(?1, ?2, ?3)", -1, &node, nullptr);
+    const auto put_node = [&](unsigned level, std::uint64_t idx, const Bytes32& h) {
+      sqlite3_bind_int(node, 1, static_cast<int>(level));
+      sqlite3_bind_int64(node, 2, static_cast<sqlite3_int64>(idx));
+      sqlite3_bind_blob(node, 3, h.bytes.data(), 32, SQLITE_TRANSIENT);
+      EXPECT_EQ(sqlite3_step(node), SQLITE_DONE);
+      sqlite3_reset(node);
+      if (levels[level].size() == idx) levels[level].push_back(h);
+    };
+    for (std::uint64_t k = 0; k < n; ++k) {
+      const std::uint64_t index = levels[0].size();
+      const Bytes32 digest = keccak256("bulk-leaf-" + std::to_string(index));
+      Bytes32 h = registry::merkle::leaf_hash(digest.view());
+      sqlite3_bind_int64(leaf, 1, static_cast<sqlite3_int64>(index));
+      sqlite3_bind_blob(leaf, 2, digest.bytes.data(), 32, SQLITE_TRANSIENT);
+      sqlite3_bind_blob(leaf, 3, h.bytes.data(), 32, SQLITE_TRANSIENT);
+      ASSERT_EQ(sqlite3_step(leaf), SQLITE_DONE);
+      sqlite3_reset(leaf);
+      put_node(0, index, h);
+      unsigned level = 0;
+      for (std::uint64_t i = index; i & 1; i >>= 1, ++level) {
+        h = registry::merkle::node_hash(levels[level][i - 1], h);
+        put_node(level + 1, i >> 1, h);
+      }
+    }
+    sqlite3_finalize(leaf);
+    sqlite3_finalize(node);
+    ASSERT_EQ(sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
   }
   static void expect_refused(const Answer& a, int status, const std::string& error, const std::string& field) {
     EXPECT_EQ(a.status, status) << a.body.dump();
@@ -222,6 +359,149 @@ TEST_F(CosignPaging, PageBeyondTheLimitIsRefusedNamingTheField) {
     c.quorum.page_entries = bad;
     EXPECT_EQ(check_gateway_config(c).error().field, "quorum.page_entries");
   }
+}
+
+// A co-signer's refusal is input: a malformed one (wrong types, no JSON) is that co-signer's refusal, never
+// an exception (which left the checkpoint timer's thread and killed the leader), on the checkpoint's
+// request, on a page and on an attestation.
+TEST_F(CosignPaging, MalformedRefusalIsARefusalNotACrash) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"error":1})", ": HTTP 409"},
+      {R"({"error":"x","differences":[5]})", ": x"},
+      {R"({"error":"x","differences":[{"field":3,"leader":1}]})", ": x (: leader 1, co-signer null)"},
+      {R"({"error":"entries_missing","holds":-1})", ": entries_missing"},
+      {R"({"error":"too_many_entries","limit":"8"})", ": too_many_entries"},
+      {R"({"error":"x","detail":[1]})", ": x"},
+      {R"(["error"])", ": HTTP 409"},
+      {"<html>bad gateway</html>", ": HTTP 409"}};
+  grow_log(3);
+  for (const std::uint64_t more : {std::uint64_t{0}, 2 * kPage}) {  // the checkpoint request; pages first
+    grow_log(more);
+    for (const auto& [body, says] : cases) {
+      FakeCosigner fake([&body = body](const std::string&, const json&) { return FakeCosigner::Reply{409, body}; });
+      lead(fake.port());
+      Answer a;
+      EXPECT_NO_THROW(a = leader->pipeline->make_checkpoint()) << body;
+      EXPECT_EQ(a.status, 503) << body << " " << a.body.dump();
+      EXPECT_EQ(a.body.value("error", ""), "quorum_not_met") << a.body.dump();
+      EXPECT_NE(a.body.value("detail", "").find(says), std::string::npos) << body << " " << a.body.dump();
+      const Bytes32 digest = keccak256(std::string_view("an attestation"));
+      Collected c;
+      EXPECT_NO_THROW(c = client->attestation(json::object(), json::object(), json::object(), digest, std::nullopt));
+      ASSERT_EQ(c.refusals.size(), 1u) << body;
+      EXPECT_NE(c.refusals.front().find(says), std::string::npos) << body << " " << c.refusals.front();
+      EXPECT_EQ(client->complete(c, *leader->signer, digest).error().code, "quorum_not_met");
+    }
+  }
+}
+
+// The checkpoint timer's thread has no caller: an exception in signing is logged and the next tick tries
+// again, instead of std::terminate.
+TEST_F(CosignPaging, CheckpointTimerOutlivesAnExceptionInSigning) {
+  grow_log(3);
+  std::atomic<int> calls{0};
+  http::CheckpointTimer timer(*leader->registry, [&calls]() -> Answer {
+    ++calls;
+    throw std::runtime_error("a bug in signing");
+  }, 1);
+  for (int i = 0; i < 200 && calls == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  EXPECT_GE(calls, 1);
+  EXPECT_NO_THROW(timer.stop());  // one more tick, on this thread
+  EXPECT_GE(calls, 2);
+}
+
+// Every request of a catch-up gets what is left of timeout_ms, the checkpoint request and each setback
+// included. A co-signer answering each request just before timeout_ms, pages with progress and then
+// entries_missing one leaf lower at every checkpoint request, took 2 pages + 4 setbacks ≈ 6 × timeout_ms.
+TEST_F(CosignPaging, SlowCosignerWithSetbacksIsBoundedByTimeoutMs) {
+  constexpr auto kTimeout = std::chrono::milliseconds(500), kLate = std::chrono::milliseconds(450);
+  grow_log(20);
+  FakeCosigner fake([&](const std::string& target, const json& body) {
+    const std::uint64_t start = body.value("start", std::uint64_t{0});
+    if (target == "/v1/cosign/entries")
+      return FakeCosigner::Reply{200, json{{"holds", start + kPage}, {"treeSize", 20}}.dump(), kLate};
+    const json setback = {{"error", "entries_missing"}, {"detail", "lost"}, {"field", "start"}, {"holds", start - 1}};
+    return FakeCosigner::Reply{409, setback.dump(), kLate};
+  });
+  leader->config.quorum.timeout_ms = static_cast<unsigned>(kTimeout.count());
+  lead(fake.port());
+  const auto began = std::chrono::steady_clock::now();
+  const Answer a = leader->pipeline->make_checkpoint();
+  const auto took = std::chrono::steady_clock::now() - began;
+  EXPECT_EQ(a.body.value("error", ""), "quorum_not_met") << a.body.dump();
+  EXPECT_NE(a.body.value("detail", "").find("catching up (holds 8 of 20 entries"), std::string::npos) << a.body.dump();
+  EXPECT_LT(took, 3 * kTimeout) << std::chrono::duration_cast<std::chrono::milliseconds>(took).count() << " ms";
+}
+
+// The previous version's fallback (404 on /v1/cosign/entries: the gap in the checkpoint request) carries
+// one log read at most: a co-signer or proxy answering 404 must not make the leader build the whole log.
+TEST_F(CosignPaging, FallbackForAPreviousVersionCosignerIsBoundedToOneLogRead) {
+  std::atomic<std::size_t> whole_gap{0};
+  FakeCosigner fake([&](const std::string& target, const json& body) {
+    if (target == "/v1/cosign/checkpoint") {
+      whole_gap = body.contains("entries") ? body["entries"].size() : 0;
+      return FakeCosigner::Reply{409, R"({"error":"checkpoint_differs","detail":"d","field":"rootHash"})"};
+    }
+    return FakeCosigner::Reply{404, R"({"error":"not_found","detail":"no route","field":"path"})"};
+  });
+  leader->config.quorum.timeout_ms = 60000;
+  grow_log(20);
+  lead(fake.port());
+  EXPECT_EQ(leader->pipeline->make_checkpoint().body.value("error", ""), "quorum_not_met");
+  EXPECT_EQ(whole_gap, 20u);  // as before: the whole gap in one body
+  whole_gap = 0;
+  bulk_log(registry::kMaxLogEntries);
+  const Answer a = leader->pipeline->make_checkpoint();
+  EXPECT_EQ(a.body.value("error", ""), "quorum_not_met") << a.body.dump();
+  EXPECT_NE(a.body.value("detail", "").find("upgrade it to catch up"), std::string::npos) << a.body.dump();
+  EXPECT_EQ(whole_gap, 0u);
+  EXPECT_LT(fake.largest_body(), 8192u);  // the one page asked before the 404
+}
+
+// A page past the co-signer's body limit (413 body_too_large, which says no limit) is halved until one
+// fits: 64 entries (≈ 4.6 KB) against a 4 KiB body limit.
+TEST_F(CosignPaging, PageBeyondTheCosignersBodyLimitIsHalvedUntilItFits) {
+  server.reset();
+  cosigner = std::make_unique<PipelineHarness>(paged_config(64), true);
+  ASSERT_TRUE(cosigner->registry->add_api_key("leader", registry::Role::ingest, kLeaderKey, kNow).ok());
+  serve_cosigner();
+  leader->config.quorum.page_entries = 64;
+  grow_log(200);
+  lead();
+  expect_cosigned(leader->pipeline->make_checkpoint(), 200);
+  grow_log(100);  // the smaller page is kept: no 413 again
+  expect_cosigned(leader->pipeline->make_checkpoint(), 300);
+}
+
+// A page that cannot fit the body limit (≈ 70 bytes an entry plus 8 KiB) is a config error, naming the field.
+TEST(CosignPageConfig, PageThatCannotFitTheBodyLimitIsRefused) {
+  GatewayConfig c = test_config();
+  EXPECT_TRUE(check_gateway_config(c).ok());  // 4096 entries in 8 MiB
+  c.quorum.page_entries = registry::kMaxLogEntries;
+  EXPECT_TRUE(check_gateway_config(c).ok());
+  c.server.max_body_bytes = 65536;  // (65536 − 8192) / 70 = 819 entries
+  c.quorum.page_entries = 819;
+  EXPECT_TRUE(check_gateway_config(c).ok());
+  c.quorum.page_entries = 820;
+  auto s = check_gateway_config(c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().field, "quorum.page_entries");
+  EXPECT_NE(s.error().detail.find("server.max_body_bytes (65536): at most 819"), std::string::npos) << s.error().detail;
+  c.server.max_body_bytes = 4096;
+  c.quorum.page_entries = 1;
+  EXPECT_EQ(check_gateway_config(c).error().field, "quorum.page_entries");
+}
+
+// A page under a checkpoint whose timestamp is beyond quorum.max_skew_s is refused before anything is
+// stored, as the checkpoint request is: a leader key cannot append leaves under a fabricated, undated tree.
+TEST_F(CosignPaging, PageUnderACheckpointOutsideTheSkewIsRefusedAndNotStored) {
+  grow_log(20);
+  const std::uint64_t skew = cosigner->config.quorum.max_skew_s;
+  for (const std::uint64_t t : {kNow - skew - 1, kNow + skew + 1, std::uint64_t{1}}) {
+    expect_refused(cosigner->pipeline->cosign_entries(page(0, kPage, 20, t)), 409, "timestamp_skew", "timestamp");
+  }
+  EXPECT_EQ(held(), 0u);
+  EXPECT_EQ(cosigner->pipeline->cosign_entries(page(0, kPage, 20, kNow - skew)).body.value("holds", 0u), kPage);
 }
 
 }  // namespace

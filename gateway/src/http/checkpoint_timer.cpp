@@ -40,9 +40,19 @@ void CheckpointTimer::loop() {
   }
 }
 
+void CheckpointTimer::tick(bool force) {
+  try {
+    sign_if_grown(force);
+  } catch (const std::exception& e) {
+    // This thread has no caller to throw to: an exception would end the process (std::terminate). The
+    // next tick tries again.
+    log_json(spdlog::level::err, "checkpoint_exception", {{"what", e.what()}});
+  }
+}
+
 // `force`: a day went by; sign even an unchanged tree (the registry returns the existing checkpoint
 // when one exists for this size, so nothing is ever signed twice for one size).
-void CheckpointTimer::tick(bool force) {
+void CheckpointTimer::sign_if_grown(bool force) {
   auto size = registry_.log_size();
   if (!size) return;
   if (!force && *size == signed_size_) return;

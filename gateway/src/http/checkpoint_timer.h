@@ -22,7 +22,8 @@ class CheckpointTimer {
 
  private:
   void loop();
-  void tick(bool force);
+  void tick(bool force);  ///< sign_if_grown; an exception is logged, never thrown
+  void sign_if_grown(bool force);
 
   const registry::Registry& registry_;
   std::function<Answer()> make_;
