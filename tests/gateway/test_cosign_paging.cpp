@@ -414,7 +414,9 @@ TEST_F(CosignPaging, CheckpointTimerOutlivesAnExceptionInSigning) {
 // included. A co-signer answering each request just before timeout_ms, pages with progress and then
 // entries_missing one leaf lower at every checkpoint request, took 2 pages + 4 setbacks ≈ 6 × timeout_ms.
 TEST_F(CosignPaging, SlowCosignerWithSetbacksIsBoundedByTimeoutMs) {
-  constexpr auto kTimeout = std::chrono::milliseconds(500), kLate = std::chrono::milliseconds(450);
+  // 400 ms of slack for the first page under a sanitizer on a loaded CI machine; the old handling took
+  // 2 pages + 4 setbacks × 600 ms = 3.6 s, above the 2.5-s bound.
+  constexpr auto kTimeout = std::chrono::milliseconds(1000), kLate = std::chrono::milliseconds(600);
   grow_log(20);
   FakeCosigner fake([&](const std::string& target, const json& body) {
     const std::uint64_t start = body.value("start", std::uint64_t{0});
@@ -430,7 +432,7 @@ TEST_F(CosignPaging, SlowCosignerWithSetbacksIsBoundedByTimeoutMs) {
   const auto took = std::chrono::steady_clock::now() - began;
   EXPECT_EQ(a.body.value("error", ""), "quorum_not_met") << a.body.dump();
   EXPECT_NE(a.body.value("detail", "").find("catching up (holds 8 of 20 entries"), std::string::npos) << a.body.dump();
-  EXPECT_LT(took, 3 * kTimeout) << std::chrono::duration_cast<std::chrono::milliseconds>(took).count() << " ms";
+  EXPECT_LT(took, 5 * kTimeout / 2) << std::chrono::duration_cast<std::chrono::milliseconds>(took).count() << " ms";
 }
 
 // The previous version's fallback (404 on /v1/cosign/entries: the gap in the checkpoint request) carries

@@ -63,7 +63,7 @@ struct QuorumConfig {
   std::size_t m = 1;                        ///< distinct oracle signatures an attestation or checkpoint needs
   std::vector<Address> oracles;             ///< the registered oracle set (this node's address included)
   std::vector<CosignerEndpoint> cosigners;  ///< the leader's co-signers, asked in parallel
-  unsigned timeout_ms = 10000;              ///< the leader waits this long for the co-signers' answers
+  unsigned timeout_ms = 60000;              ///< the leader waits this long for the co-signers' answers (their gate runs)
   std::uint64_t max_skew_s = 300;           ///< a co-signer refuses a leader timestamp further from its clock
   /// Log entries per co-sign request: the leader sends a larger gap in pages of this many, a co-signer
   /// refuses more (413 too_many_entries), so neither side holds more than a page (≈ 68 bytes an entry).
