@@ -119,6 +119,7 @@ struct CosignPaging : ::testing::Test {
   std::unique_ptr<PipelineHarness> cosigner = std::make_unique<PipelineHarness>(paged_config(), true);
   std::unique_ptr<http::Server> server;
   std::uint16_t port = 0;
+  unsigned rate_burst = 100;             // the co-signer's per-key bucket (ServerConfig's default)
   std::shared_ptr<CosignClient> client;  // the leader's, once lead() made it
 
   void SetUp() override {
@@ -133,6 +134,8 @@ struct CosignPaging : ::testing::Test {
     deps.config.listen = "127.0.0.1:" + std::to_string(port);
     deps.config.max_body_bytes = 4096;
     deps.config.validator_workers = 1;
+    deps.config.rate_burst = rate_burst;
+    deps.config.rate_per_s = rate_burst < 100 ? 0.01 : deps.config.rate_per_s;
     deps.registry = cosigner->registry.get();
     deps.episodes = http::episode_backend(*cosigner->pipeline);
     deps.clock = [] { return kNow; };
@@ -284,6 +287,16 @@ TEST_F(CosignPaging, CosignerManyPagesBehindCatchesUpAndCosigns) {
   // The next checkpoint goes on from where the co-signer is.
   grow_log(30);
   expect_cosigned(leader->pipeline->make_checkpoint(), 130);
+}
+
+// The leader's one key carries every page of a catch-up (and every episode): a per-key bucket of 2 with
+// no refill would refuse the third page (429) and the co-signer would never catch up.
+TEST_F(CosignPaging, CosignRoutesAreNotRateLimitedPerKey) {
+  rate_burst = 2;
+  restart_cosigner();
+  grow_log(100);
+  lead();
+  expect_cosigned(leader->pipeline->make_checkpoint(), 100);
 }
 
 TEST_F(CosignPaging, PageThatIsNotAPrefixOfTheLeadersTreeIsNotStored) {

@@ -67,8 +67,8 @@ Answer Dispatcher::run(const Route& route, const Request& req) const {
 }
 
 // In admission, before the body is read: a key over its rate costs the server a header, not a body.
-std::optional<Answer> Dispatcher::rate_limit(const Request& req) {
-  if (req.client_id.empty()) return std::nullopt;  // a public route: no key to count by
+std::optional<Answer> Dispatcher::rate_limit(const Route& route, const Request& req) {
+  if (req.client_id.empty() || !route.rate_limited) return std::nullopt;  // public: no key to count by
   const auto wait = limiter_.take(req.client_id);
   if (!wait) return std::nullopt;
   return refuse(429, "rate_limited", "too many requests for this API key", *wait);
@@ -79,7 +79,7 @@ Dispatcher::Admitted Dispatcher::admit(Request& req) {
   if (auto* a = std::get_if<Answer>(&matched)) return {nullptr, std::move(*a)};
   const Route* route = std::get<const Route*>(matched);
   if (auto refusal = authorize(*route, req)) return {route, std::move(refusal)};
-  return {route, rate_limit(req)};
+  return {route, rate_limit(*route, req)};
 }
 
 void Dispatcher::dispatch(Request req, Done done) {

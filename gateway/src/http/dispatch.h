@@ -37,7 +37,7 @@ class Dispatcher {
 
  private:
   std::optional<Answer> authorize(const Route& route, Request& req) const;
-  std::optional<Answer> rate_limit(const Request& req);
+  std::optional<Answer> rate_limit(const Route& route, const Request& req);
   std::optional<Answer> refuse(int status, const std::string& reason, const std::string& detail, unsigned retry_s);
   Answer run(const Route& route, const Request& req) const;
 

@@ -22,6 +22,7 @@ struct Route {
   bool pooled = false;                   ///< runs on a validator worker (bounded queue), not the I/O thread
   bool text = false;                     ///< the answer body is a JSON string sent as text/plain (/metrics)
   Handler handle;
+  bool rate_limited = true;              ///< each request takes a token of its key (false: the co-signer's leader)
 };
 
 class Router {

@@ -38,14 +38,23 @@ void log_page(const nlohmann::json& body, const Answer& a) {
             {"digest", field(body, "digest")}, {"treeSize", field(a.body, "treeSize")}, {"holds", field(a.body, "holds")}});
 }
 
+// On the validator pool, which bounds what one key may queue. Not rate-limited per key: the leader's one
+// key carries every episode of all its clients (each already limited at the leader) and the pages of a
+// catch-up, so a per-key bucket sized for one client would refuse the leader's own throughput.
+Route cosign_route(std::string pattern, Handler handle) {
+  Route r{"POST", std::move(pattern), {registry::Role::ingest}, true, false, std::move(handle)};
+  r.rate_limited = false;
+  return r;
+}
+
 }  // namespace
 
 void add_cosign_routes(Router& router, const RouteContext& ctx) {
   const EpisodeBackend& be = ctx.deps.episodes;
-  router.add({"POST", "/v1/cosign/attestation", {registry::Role::ingest}, true, false, proposal(be.cosign_attestation)});
-  router.add({"POST", "/v1/cosign/checkpoint", {registry::Role::ingest}, true, false, proposal(be.cosign_checkpoint)});
+  router.add(cosign_route("/v1/cosign/attestation", proposal(be.cosign_attestation)));
+  router.add(cosign_route("/v1/cosign/checkpoint", proposal(be.cosign_checkpoint)));
   // A page of a checkpoint's entries (hashing and an fsync): on the pool like the checkpoint itself.
-  router.add({"POST", "/v1/cosign/entries", {registry::Role::ingest}, true, false, proposal(be.cosign_entries, log_page)});
+  router.add(cosign_route("/v1/cosign/entries", proposal(be.cosign_entries, log_page)));
 }
 
 }  // namespace han::gateway::http
