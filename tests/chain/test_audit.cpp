@@ -147,6 +147,16 @@ TEST_F(Audit, DeletedLeaf) {
   EXPECT_TRUE(has(r, "integrity", "database")) << listing(r);
 }
 
+TEST_F(Audit, LeafWithoutItsAttestation) {
+  TempDir dir;
+  const auto db = copy(dir);
+  exec(db, "DELETE FROM attestations WHERE log_index = 5");
+  const auto r = run(db);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(has(r, "attestation_missing", "entry 5")) << listing(r);
+  EXPECT_FALSE(has(r, "attestation_missing", "entry 4")) << listing(r);
+}
+
 TEST_F(Audit, CheckpointOverAForkedTree) {
   TempDir dir;
   const auto db = copy(dir);

@@ -344,6 +344,9 @@ TEST_F(Quorum, ZAuditOverHttpPassesThenNamesEachTampering) {
   expect_drift("an attestation field altered",
                [](const std::string& db) { exec_sql(db, "UPDATE attestations SET quality_bps = quality_bps + 1 WHERE log_index = 1"); },
                {"\"kind\": \"entry_altered\"", "\"where\": \"entry 1 "});
+  expect_drift("a leaf served without its attestation",
+               [](const std::string& db) { exec_sql(db, "DELETE FROM attestations WHERE log_index = 2"); },
+               {"\"kind\": \"attestation_missing\"", "\"where\": \"entry 2\""});
   expect_drift("a leaf deleted",
                [](const std::string& db) {
                  exec_sql(db, "DELETE FROM attestations WHERE log_index = 3; DELETE FROM log_leaves WHERE idx = 3; "
