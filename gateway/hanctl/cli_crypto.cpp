@@ -143,6 +143,15 @@ json verify_quorum(const json& typed_data, const std::vector<std::string>& signa
   return out;
 }
 
+// A valid signature from an unnamed key proves nothing to a wallet: say so, in the answer and on stderr.
+void warn_signer_unchecked(json& out, std::size_t signatures) {
+  out["signerChecked"] = false;
+  std::cerr << "hanctl verify: the signature is valid but its signer was not checked: give --expect-signer ADDR "
+               "or --oracles A,B --quorum M to trust it";
+  if (signatures > 1) std::cerr << " (only the first of the document's " << signatures << " signatures was verified)";
+  std::cerr << "\n";
+}
+
 void add_verify(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "verify", "Verify an EIP-712 signature; exit 0 with {\"valid\":true,…} or exit 1 with {\"valid\":false,…}");
@@ -194,7 +203,9 @@ void add_verify(CLI::App& app) {
     }
     const std::string signature = signatures.front();
     Verification v = verify_typed(doc, signature, expected);
-    std::cout << v.to_json().dump(2) << "\n";
+    json out = v.to_json();
+    if (v.valid && !expected) warn_signer_unchecked(out, signatures.size());
+    std::cout << out.dump(2) << "\n";
     if (!v.valid) throw ExitError{1, ""};
   });
 }

@@ -157,7 +157,11 @@ TEST_F(CliCrypto, KeygenSignVerifyRoundTrip) {
 
   // An attestation file {typedData, signature} verifies without --signature.
   spit(file("att.json"), json{{"typedData", doc_of(vector("eip712-spec-mail"))}, {"signature", s["signature"]}}.dump());
-  EXPECT_EQ(hanctl("verify " + path("att.json")).code, 0);
+  CliRun unchecked = hanctl("verify " + path("att.json"));
+  EXPECT_EQ(unchecked.code, 0);
+  EXPECT_EQ(json::parse(unchecked.out), (json{{"valid", true}, {"signer", address}, {"signerChecked", false}}));
+  EXPECT_NE(unchecked.err.find("signer was not checked"), std::string::npos) << unchecked.err;
+  EXPECT_EQ(ok.err.find("not checked"), std::string::npos) << ok.err;
 }
 
 TEST_F(CliCrypto, VerifyRefusesHighSAndBadV) {
