@@ -76,6 +76,51 @@ Status NoveltyIndex::add(const std::string& task, std::span<const float> v) {
   return ok_status();
 }
 
+namespace {
+double euclidean(std::span<const float> a, std::span<const float> b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
+  return std::sqrt(s);
+}
+}  // namespace
+
+Result<NoveltyIndex::Measured> NoveltyIndex::measure_and_hold(const std::string& task, std::span<const float> v) {
+  std::lock_guard lock(pending_mu_);
+  auto stored = nearest_distance(task, v);
+  if (!stored) return stored.error();
+  std::optional<double> d = *stored;
+  // As many as attempts run at once (the bounded work queue): a scan, exact.
+  for (const auto& [id, p] : pending_) {
+    if (p.task != task || p.v.size() != v.size()) continue;  // another dimension fails at `add`, not here
+    const double e = euclidean(p.v, v);
+    if (!d || e < *d) d = e;
+  }
+  const std::uint64_t id = next_pending_++;
+  pending_.emplace(id, Pending{task, std::vector<float>(v.begin(), v.end())});
+  return Measured{d, Hold(this, id)};
+}
+
+void NoveltyIndex::release(std::uint64_t id) {
+  std::lock_guard lock(pending_mu_);
+  pending_.erase(id);
+}
+
+NoveltyIndex::Hold::Hold(Hold&& other) noexcept : index_(other.index_), id_(other.id_) { other.index_ = nullptr; }
+
+NoveltyIndex::Hold& NoveltyIndex::Hold::operator=(Hold&& other) noexcept {
+  if (this != &other) {
+    if (index_) index_->release(id_);
+    index_ = other.index_;
+    id_ = other.id_;
+    other.index_ = nullptr;
+  }
+  return *this;
+}
+
+NoveltyIndex::Hold::~Hold() {
+  if (index_) index_->release(id_);
+}
+
 std::size_t NoveltyIndex::size(const std::string& task) const {
   std::shared_lock map_lock(mu_);
   auto it = tasks_.find(task);

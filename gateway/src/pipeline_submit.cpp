@@ -158,12 +158,14 @@ Result<Assessed> admit(const Pipeline::Impl& p, const json& body) {
 }
 
 // Step 4: novelty against this node's corpus.
-Status novelty(const Pipeline::Impl& p, Assessed& a) {
-  if (a.request.embedding.empty()) return ok_status();
-  auto d = p.novelty.nearest_distance(a.request.task, a.request.embedding);
-  if (!d) return d.error();
-  a.novelty = novelty_from_distance(*d, p.deps.config.quality.novelty_alpha);
-  return ok_status();
+// The embedding stays held while the attempt runs (the Hold returned), so that a concurrent near-copy
+// with another episodeHash is measured against it.
+Result<NoveltyIndex::Hold> novelty(Pipeline::Impl& p, Assessed& a) {
+  if (a.request.embedding.empty()) return NoveltyIndex::Hold();
+  auto m = p.novelty.measure_and_hold(a.request.task, a.request.embedding);
+  if (!m) return m.error();
+  a.novelty = novelty_from_distance(m->d_min, p.deps.config.quality.novelty_alpha);
+  return std::move(m->hold);
 }
 
 // Steps 5 and 6 (the novelty already set).
@@ -357,7 +359,8 @@ Answer Pipeline::submit_episode(const nlohmann::json& request) const {
   auto known = impl_->deps.registry->find_attestation(a.episode_hash);
   if (!known) return answer_error(known.error());
   if (*known) return answer_stored(*impl_, **known, 200);
-  if (auto s = novelty(*impl_, a); !s) return answer_error(s.error());
+  auto held = novelty(*impl_, a);  // released when this attempt ends, after `attest` added it if accepted
+  if (!held) return answer_error(held.error());
   if (auto s = gate_and_quality(*impl_, a); !s) return answer_error(s.error());
   if (a.gate.band == validator::Band::reject) return reject(*impl_, a);
   auto out = attest(*impl_, a, request);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <thread>
 
@@ -321,6 +322,28 @@ TEST(PipelineAccept, SecondInstanceCompletesTheFirstInstancesReservation) {
   ASSERT_TRUE(reserved.has_value());
   EXPECT_EQ(second.body["digest"], reserved->digest.hex());
   EXPECT_EQ(second.body["typedData"]["message"]["timestamp"], kNow);
+}
+
+// Two near-copies of one motion (other episodeHashes, the same embedding) attempted at once on one
+// gateway: the second is measured against the first, held while it runs, not against a corpus that holds
+// neither yet (which gave both N = 1, and a near-duplicate the novelty of a new motion).
+TEST(PipelineAccept, ConcurrentNearCopiesAreMeasuredAgainstEachOther) {
+  TwoInstances t;
+  ASSERT_NO_FATAL_FAILURE(t.find_the_timestamp_read());
+  json first = t.h.request(walk_csv(75));
+  first["embedding"] = {1.0, 2.0};
+  json copy = t.h.request(walk_csv(76));
+  copy["embedding"] = {1.0, 2.0};
+  Answer during;
+  t.meanwhile = [&] { during = t.second->submit_episode(copy); };
+  const Answer a = t.second->submit_episode(first);
+  ASSERT_TRUE(t.meanwhile_ran);
+  ASSERT_EQ(a.status, 201) << a.body.dump();
+  ASSERT_EQ(during.status, 201) << during.body.dump();
+  std::map<Bytes32, std::optional<double>> novelty;
+  for (const auto& e : t.h.registry->eligibility(t.h.contributor.address()).value()) novelty[e.episode_hash] = e.novelty;
+  EXPECT_EQ(novelty[csv_hash(walk_csv(75))], 1.0);
+  EXPECT_EQ(novelty[csv_hash(walk_csv(76))], 0.0);
 }
 
 // A different digest already reserved for this episodeHash: refused before the key is used.

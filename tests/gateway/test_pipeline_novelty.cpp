@@ -80,4 +80,22 @@ TEST(Novelty, OneDimensionAndOneCorpusPerTask) {
   EXPECT_NEAR(index.nearest_distance("walk", std::vector<float>{3, 4}).value().value(), 5.0, 1e-6);
 }
 
+// An attempt in progress counts for every later measurement of its task until its Hold ends; an
+// embedding of another dimension or task is not compared.
+TEST(Novelty, AnAttemptInProgressCountsUntilItsHoldEnds) {
+  NoveltyIndex index;
+  ASSERT_TRUE(index.add("walk", std::vector<float>{30, 40}).ok());
+  auto a = index.measure_and_hold("walk", std::vector<float>{0, 0}).value();
+  EXPECT_NEAR(a.d_min.value(), 50.0, 1e-4);
+  auto b = index.measure_and_hold("walk", std::vector<float>{3, 4}).value();
+  EXPECT_NEAR(b.d_min.value(), 5.0, 1e-9);  // a, in progress
+  EXPECT_FALSE(index.measure_and_hold("run", std::vector<float>{0, 0}).value().d_min.has_value());
+  EXPECT_FALSE(index.measure_and_hold("jump", std::vector<float>{0, 0, 0}).value().d_min.has_value());
+  EXPECT_EQ(index.size("walk"), 1u);  // holding stores nothing
+  a.hold = NoveltyIndex::Hold();      // a ends (refused): b is still held
+  EXPECT_NEAR(index.measure_and_hold("walk", std::vector<float>{0, 0}).value().d_min.value(), 5.0, 1e-9);
+  { auto gone = std::move(b); }
+  EXPECT_NEAR(index.measure_and_hold("walk", std::vector<float>{0, 0}).value().d_min.value(), 50.0, 1e-4);
+}
+
 }  // namespace

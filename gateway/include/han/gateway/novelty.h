@@ -5,11 +5,14 @@
 
 #include <cstddef>
 #include <map>
+#include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <shared_mutex>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "han/eip712/result.h"
 
@@ -25,9 +28,31 @@ struct NoveltyIndexParams {
 /// N from d_min (nullopt: empty corpus → 1).
 double novelty_from_distance(std::optional<double> d_min, double alpha);
 
-/// One HNSW graph per task. Thread-safe: concurrent queries, one writer at a time per task.
+/// One HNSW graph per task, and the embeddings of attempts still in progress. Thread-safe: concurrent
+/// queries, one writer at a time per task.
 class NoveltyIndex {
  public:
+  /// An attempt's embedding held in the index while the attempt runs: every later `measure_and_hold` of its
+  /// task measures against it until the Hold is destroyed (after `add` when the attempt is accepted, without
+  /// it when the attempt is refused, so a refused episode leaves no trace in the corpus).
+  class Hold {
+   public:
+    Hold() = default;
+    Hold(Hold&& other) noexcept;
+    Hold& operator=(Hold&& other) noexcept;
+    ~Hold();
+
+   private:
+    friend class NoveltyIndex;
+    Hold(NoveltyIndex* index, std::uint64_t id) : index_(index), id_(id) {}
+    NoveltyIndex* index_ = nullptr;
+    std::uint64_t id_ = 0;
+  };
+  struct Measured {
+    std::optional<double> d_min;  ///< to the stored corpus and to the attempts in progress; nullopt: none
+    Hold hold;                    ///< `v` itself, held for later measurements
+  };
+
   explicit NoveltyIndex(NoveltyIndexParams params = {});
   ~NoveltyIndex();
   NoveltyIndex(const NoveltyIndex&) = delete;
@@ -36,6 +61,10 @@ class NoveltyIndex {
   /// Approximate d_min to `task`'s corpus; nullopt when it is empty. A vector whose dimension differs from
   /// the task's corpus is `embedding_dimension` (field "embedding").
   Result<std::optional<double>> nearest_distance(const std::string& task, std::span<const float> v) const;
+  /// d_min as `nearest_distance`, but also to the embeddings of attempts in progress, and `v` held, in one
+  /// step: of two concurrent near-copies of one motion (different episodeHashes), the second is measured
+  /// against the first, not against a corpus that holds neither yet.
+  Result<Measured> measure_and_hold(const std::string& task, std::span<const float> v);
   /// Adds one embedding to `task`'s corpus (the first one fixes the task's dimension).
   Status add(const std::string& task, std::span<const float> v);
   std::size_t size(const std::string& task) const;
@@ -45,6 +74,14 @@ class NoveltyIndex {
   NoveltyIndexParams params_;
   mutable std::shared_mutex mu_;  // guards tasks_ (the map); each Task has its own lock
   std::map<std::string, std::unique_ptr<Task>> tasks_;
+  struct Pending {
+    std::string task;
+    std::vector<float> v;
+  };
+  void release(std::uint64_t id);
+  std::mutex pending_mu_;  // taken before mu_ (measure_and_hold); serialises measuring with holding
+  std::map<std::uint64_t, Pending> pending_;
+  std::uint64_t next_pending_ = 1;
 };
 
 }  // namespace han::gateway
