@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
   // loaded machine the CPU ratio is the one to read: the wall ratio carries whatever the scheduler gave.
   const mjModel* m = gate.robot().model.get();
   hv::Stage2Inputs inputs;
-  (void)gate.run(*motion, hv::GateOptions{.assist_budget = std::nullopt, .keep_series = false, .record_inputs = &inputs});
+  (void)gate.run(*motion, hv::GateOptions{.assist_budget = std::nullopt, .keep_series = false, .record_inputs = &inputs, .progress = {}});
   const long steps = inputs.steps();
   constexpr int kRepetitions = 5;
   Timing gate_t{1e300, 1e300}, replay_t{1e300, 1e300};
@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
   for (int rep = 0; rep < kRepetitions; ++rep) {
     const double c0 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
     const auto t0 = std::chrono::steady_clock::now();
-    auto r = gate.run(*motion, hv::GateOptions{.assist_budget = std::nullopt, .keep_series = false});
+    auto r = gate.run(*motion, hv::GateOptions{.assist_budget = std::nullopt, .keep_series = false, .record_inputs = nullptr, .progress = {}});
     keep_best(gate_t, {seconds_since(t0), cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - c0});
     sim_s = r->sim_seconds;
     bool rep_same = false;

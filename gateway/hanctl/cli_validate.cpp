@@ -60,6 +60,11 @@ void run_validate(const ValidateOptions& o) {
   hv::GateOptions go;
   go.assist_budget = o.assist;
   go.keep_series = !o.report.empty();
+  go.progress = [](double simulated_s, double duration_s) {  // stderr: stdout stays the verdict alone
+    std::fprintf(stderr, "\rvalidate: simulated %.0f/%.0f s", simulated_s, duration_s);
+    if (simulated_s >= duration_s) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  };
   auto r = gate.run(motion, go);
   if (!r) throw ExitError{1, "gate could not run: " + describe(r.error())};
   if (!o.report.empty()) {

@@ -52,11 +52,28 @@ TEST(Determinism, TwoThreadsThreeRunsBitIdentical) {
   for (std::size_t i = 1; i < results.size(); ++i) expect_identical(results[0], results[i]);
 }
 
+// A progress observer sees each simulated second and the end, and changes nothing in the result.
+TEST(Determinism, ProgressObserverChangesNothing) {
+  const Gate& gate = testing::default_gate();
+  const Motion walk = testing::feasible("walk_0.5", 3.0);
+  std::vector<std::pair<double, double>> seen;
+  GateOptions observed;
+  observed.progress = [&](double simulated_s, double duration_s) { seen.emplace_back(simulated_s, duration_s); };
+  auto a = gate.run(walk);
+  auto b = gate.run(walk, observed);
+  ASSERT_TRUE(a.ok() && b.ok());
+  expect_identical(*a, *b);
+  ASSERT_EQ(seen.size(), 4u);  // 0, 1, 2 s, and the end
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(seen[static_cast<std::size_t>(k)].first, k, 1e-9);
+  EXPECT_EQ(seen.back().first, b->sim_seconds);
+  EXPECT_EQ(seen.back().second, b->duration_s);
+}
+
 TEST(Determinism, AssistOverrideChangesTheValidatorId) {
   const Gate& gate = testing::default_gate();
   const Motion stand = testing::feasible("stand", 1.0);
-  auto a = gate.run(stand, GateOptions{.assist_budget = 0.0, .keep_series = false});
-  auto b = gate.run(stand, GateOptions{.assist_budget = 0.2, .keep_series = false});
+  auto a = gate.run(stand, GateOptions{.assist_budget = 0.0, .keep_series = false, .record_inputs = nullptr, .progress = {}});
+  auto b = gate.run(stand, GateOptions{.assist_budget = 0.2, .keep_series = false, .record_inputs = nullptr, .progress = {}});
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_NE(a->validator_id, b->validator_id);
   EXPECT_EQ(a->assist_g_peak, 0.0);

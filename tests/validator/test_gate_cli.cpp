@@ -55,6 +55,20 @@ TEST_F(ValidateCli, JsonHasEveryFieldAndMatchesTheLibrary) {
   EXPECT_NE(jp.at("validator_id"), j.at("validator_id"));
 }
 
+// Progress on long work (SPEC §9): stage 2 reports each simulated second on stderr, stdout keeps only
+// the verdict.
+TEST_F(ValidateCli, ProgressGoesToStderrOncePerSimulatedSecond) {
+  const fs::path csv = dir_ / "stand.csv";
+  std::ofstream(csv) << write_motion_csv(testing::feasible("stand", 3.0));
+  const CliRun r = run(csv.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out;
+  for (const char* line : {"\rvalidate: simulated 0/3 s", "\rvalidate: simulated 1/3 s", "\rvalidate: simulated 2/3 s",
+                           "\rvalidate: simulated 3/3 s\n"}) {
+    EXPECT_NE(r.err.find(line), std::string::npos) << line << " not in " << r.err;
+  }
+}
+
 TEST_F(ValidateCli, ReportWritesSeriesCsvAndSvg) {
   const fs::path json = dir_ / "stand.json";
   std::ofstream(json) << write_motion_json(testing::feasible("stand", 1.0));

@@ -26,7 +26,7 @@ TEST(ZooConfusion, DefaultBudgetSeparatesFeasibleFromFakes) {
       (read.ok() ? fp : tn) += 1;
       continue;
     }
-    auto r = gate.run(z.motion, GateOptions{.assist_budget = std::nullopt, .keep_series = false});
+    auto r = gate.run(z.motion, GateOptions{.assist_budget = std::nullopt, .keep_series = false, .record_inputs = nullptr, .progress = {}});
     ASSERT_TRUE(r.ok()) << z.name << ": " << r.error().detail;
     std::string why;
     for (const auto& s : r->reasons) why += (why.empty() ? "" : "; ") + s.text();

@@ -151,7 +151,8 @@ Result<GateResult> Gate::run_unguarded(const Motion& motion, const GateOptions& 
   if (!ref) return ref.error();
   const double budget = options.assist_budget.value_or(config_.tracker.assist_budget);
   auto controller = controller_->make(robot_, budget);
-  auto s2 = run_stage2(robot_, m, *ref, *controller, config_.fall, motion.fps, options.record_inputs);
+  auto s2 = run_stage2(robot_, m, *ref, *controller, config_.fall, motion.fps, options.record_inputs,
+                       options.progress);
   if (!s2) return s2.error();
 
   GateResult r;

@@ -49,8 +49,9 @@ std::unique_ptr<mjModel, ModelDeleter> copy_model(const mjModel* m) {
 class Simulation {
  public:
   Simulation(const Robot& robot, const mjModel* m, const TrackingReference& ref, TrackingController& ctl,
-             const FallCriterion& fall, double fps, Stage2Inputs* record)
-      : record_(record), robot_(robot), model_(copy_model(m)), m_(model_.get()), ref_(ref), ctl_(ctl), fall_(fall),
+             const FallCriterion& fall, double fps, Stage2Inputs* record,
+             const std::function<void(double, double)>& progress)
+      : record_(record), progress_(progress), robot_(robot), model_(copy_model(m)), m_(model_.get()), ref_(ref), ctl_(ctl), fall_(fall),
         d_(make_data(m_)), metrics_(robot, m_, ref, fps, d_.get()),
         base_damping_(m->dof_damping, m->dof_damping + m->nv) {
     for (int a = 0; a < m_->nu; ++a) {
@@ -62,8 +63,10 @@ class Simulation {
   Stage2Result run() {
     start();
     const int last = ref_.samples() - 1;
+    const int report_every = std::max(1, static_cast<int>(std::lround(1.0 / ref_.dt)));
     int step = 0;
     for (; step <= last; ++step) {
+      if (progress_ && step % report_every == 0 && step < last) progress_(step * ref_.dt, last * ref_.dt);
       mj_step1(m_, d_.get());
       const RootDeviation dev = root_deviation(d_->qpos + root_qadr_, ref_.qpos_at(step) + root_qadr_);
       if (std::string why = fall_reason(dev, fall_); !why.empty()) {
@@ -89,6 +92,7 @@ class Simulation {
     res_.tracked_s = res_.survived ? last * ref_.dt : step * ref_.dt;
     res_.duration_s = last * ref_.dt;
     res_.sim_seconds = step * ref_.dt;
+    if (progress_) progress_(res_.sim_seconds, res_.duration_s);
     metrics_.finish(res_);
     return std::move(res_);
   }
@@ -152,6 +156,7 @@ class Simulation {
   }
 
   Stage2Inputs* record_;
+  const std::function<void(double, double)>& progress_;
   const Robot& robot_;
   std::unique_ptr<mjModel, ModelDeleter> model_;
   mjModel* m_;
@@ -172,12 +177,12 @@ class Simulation {
 
 Result<Stage2Result> run_stage2(const Robot& robot, const mjModel* m, const TrackingReference& ref,
                                 TrackingController& controller, const FallCriterion& fall, double fps,
-                                Stage2Inputs* record) {
+                                Stage2Inputs* record, const std::function<void(double, double)>& progress) {
   if (ref.samples() < 2 || ref.nq != m->nq || ref.nv != m->nv) {
     return make_error("reference_invalid", "reference does not match the model", "reference");
   }
   return guarded_mujoco("simulation_failed", "stage2", [&]() -> Result<Stage2Result> {
-    Simulation sim(robot, m, ref, controller, fall, fps, record);
+    Simulation sim(robot, m, ref, controller, fall, fps, record, progress);
     return sim.run();
   });
 }

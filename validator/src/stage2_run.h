@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -40,9 +41,11 @@ Status replay_stage2_inputs(mjModel* m, mjData* d, const Stage2Inputs& in);
 /// joint damping is set on it each step); actuator commands are applied as given, so `m` should have
 /// ctrllimited/forcelimited off for the limit to bind the received torque (the gate's model has).
 /// Numerical instability (d->warning) is a failure, not an error; a MuJoCo error becomes
-/// Error{"simulation_failed"}. `record`, when given, receives what each step applied (Stage2Inputs).
+/// Error{"simulation_failed"}. `record`, when given, receives what each step applied (Stage2Inputs);
+/// `progress`, when set, is called once per simulated second and at the end (GateOptions::progress).
 Result<Stage2Result> run_stage2(const Robot& robot, const mjModel* m, const TrackingReference& ref,
                                 TrackingController& controller, const FallCriterion& fall, double fps,
-                                Stage2Inputs* record = nullptr);
+                                Stage2Inputs* record = nullptr,
+                                const std::function<void(double, double)>& progress = {});
 
 }  // namespace han::validator

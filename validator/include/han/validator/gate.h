@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,6 +52,9 @@ struct GateOptions {
   /// When set, stage 2 records into it what it applied to MuJoCo each step (benchmarks: the same physics
   /// replayed with a bare mj_step loop). Not part of the result; costs a copy of the inputs per step.
   Stage2Inputs* record_inputs = nullptr;
+  /// When set, called from the run's thread once per simulated second of stage 2 (and at its end) with the
+  /// seconds simulated and the motion's duration: for a progress display; it cannot change the result.
+  std::function<void(double simulated_s, double duration_s)> progress;
 };
 
 /// Stage-1 numbers the verdict and the report use.
