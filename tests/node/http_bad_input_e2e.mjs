@@ -54,6 +54,13 @@ try {
     ["JSON array body", P("[1,2,3]"), 400, "invalid_json", "body"],
     ["empty body", P(""), 400, "invalid_json", "body"],
     ["NaN literal in JSON", P(JSON.stringify(good).replace("\"diversity\":0.5", "\"diversity\":NaN")), 400, "invalid_json", "body"],
+    // 500 KB nested 250 000 deep killed the server (a recursive copy or dump overflowed the stack): every
+    // later case answering is part of the check.
+    ["physics nested 250 000 deep", P(JSON.stringify(good).replace(/}$/, ",\"physics\":{\"a\":" + "[".repeat(250000) + "]".repeat(250000) + "}}")),
+     400, "json_too_deep", "body"],
+    ["motion nested 250 000 deep (validate)", P("{\"motion\":{\"a\":" + "[".repeat(250000) + "]".repeat(250000) + "}}", K.ingest, "/v1/validate"),
+     400, "json_too_deep", "body"],
+    ["a key given twice", P(JSON.stringify(good).replace(/}$/, ",\"task\":\"dance\"}")), 400, "json_duplicate_key", "task"],
     ["missing robot", P(mut((b) => delete b.robot)), 400, "missing_field", "robot"],
     ["robot is a number", P(mut((b) => (b.robot = 29))), 400, "invalid_field", "robot"],
     ["wrong robot", P(mut((b) => (b.robot = "atlas"))), 400, "unknown_robot", "robot"],

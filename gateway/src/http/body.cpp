@@ -1,5 +1,6 @@
 #include "body.h"
 
+#include "han/eip712/json_strict.h"
 #include "han/gateway/pipeline.h"
 
 #include <charconv>
@@ -21,11 +22,21 @@ std::optional<std::uint64_t> parse_u64(std::string_view s) {
 
 }  // namespace
 
+// The strict reader (eip712/json_strict.h): nlohmann's DOM copies and dumps recurse, so a small body
+// nested 100 000 deep overflowed the stack of the thread that read it and killed the server; duplicate
+// keys are refused, as everywhere else. The size is bounded before (server.max_body_bytes).
 Got<nlohmann::json> json_object_body(const Request& req) {
-  auto j = nlohmann::json::parse(req.body, nullptr, false);
-  if (j.is_discarded()) return error_answer(400, "invalid_json", "the body is not valid JSON", "body");
-  if (!j.is_object()) return error_answer(400, "invalid_json", "the body must be a JSON object", "body");
-  return j;
+  eip712::JsonLimits limits;
+  limits.max_bytes = req.body.size();
+  limits.max_values = req.body.size();  // a value takes at least one byte: no bound beyond the size
+  auto j = eip712::parse_json_strict(req.body, limits);
+  if (!j) {
+    const bool malformed = j.error().code == "invalid_json";
+    return error_answer(400, j.error().code, malformed ? "the body is not valid JSON" : "the body: " + j.error().detail,
+                        j.error().field.empty() || malformed ? "body" : j.error().field);
+  }
+  if (!j->is_object()) return error_answer(400, "invalid_json", "the body must be a JSON object", "body");
+  return std::move(*j);
 }
 
 Got<std::string> string_field(const nlohmann::json& obj, const std::string& key) {
