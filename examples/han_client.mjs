@@ -24,7 +24,7 @@ const EIP712_DOMAIN = [
 ];
 
 // SPEC §4.1 canonical bytes of a CSV motion (LAFAN1→G1 convention: x,y,z,qx,qy,qz,qw, then the joints),
-// with the gateway's quaternion rule: renormalised only when |q|² is off by more than 4e-16.
+// with the gateway's quaternion rule: renormalised only when |q|² is off by more than 1e-14 (validator/src/motion_validate.cpp).
 export function episodeHashFromCsv(text, fps) {
   const rows = text.split("\n").map((l) => l.trim()).filter((l) => l.length > 0).map((l) => l.split(",").map(Number));
   const joints = rows[0].length - 7;
@@ -35,7 +35,7 @@ export function episodeHashFromCsv(text, fps) {
   for (const r of rows) {
     let q = [r[6], r[3], r[4], r[5]];  // wxyz
     const n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-    if (Math.abs(n2 - 1) > 4e-16) { const n = Math.sqrt(n2); q = q.map((c) => c / n); }
+    if (Math.abs(n2 - 1) > 1e-14) { const n = Math.sqrt(n2); q = q.map((c) => c / n); }
     for (const v of [r[0], r[1], r[2], ...q, ...r.slice(7)]) { buf.writeDoubleBE(v, o); o += 8; }
   }
   return keccak256(buf);

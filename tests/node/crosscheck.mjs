@@ -334,6 +334,26 @@ for (let k = 0; k < 12; k++) {
   check(mine.serialized === res.raw, `tx ${k}: raw differs from ethers' own signing`, { ethers: mine.serialized, hanctl: res.raw });
 }
 
+// ---- episodeHash: the example client (examples/han_client.mjs) against hanctl hash-motion ----
+// The same canonical bytes, the quaternion rule included: |q|² off by 0 to 1e-10, on both sides of the
+// 1e-14 under which a quaternion keeps its bits (a segment or a fake written by hanctl lands there).
+{
+  const { episodeHashFromCsv } = await import("../../examples/han_client.mjs");
+  const { WALK_CSV } = await import("./gateway_fixture.mjs");
+  const walk = fs.readFileSync(WALK_CSV, "utf8").trim().split("\n").slice(0, 40).map((l) => l.split(",").map(Number));
+  for (const off of [0, 2e-15, 8e-15, 5e-14, 1e-10]) {
+    const s = Math.sqrt(1 + off);
+    const csv = walk.map((r) => r.map((v, c) => (c >= 3 && c <= 6 ? v * s : v)).join(",")).join("\n") + "\n";
+    const file = path.join(tmp, `quat_${off}.csv`);
+    fs.writeFileSync(file, csv);
+    for (const fps of [30, 60]) {
+      const out = hanctl(["hash-motion", file, "--fps", String(fps)]);
+      check(out.status === 0 && out.stdout.trim() === episodeHashFromCsv(csv, fps),
+            `episodeHash, |q|² off by ${off} at ${fps} fps: han_client ${episodeHashFromCsv(csv, fps)}`, out.stdout + out.stderr);
+    }
+  }
+}
+
 // ---- report ----
 
 if (failures.length) {
