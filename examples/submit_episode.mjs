@@ -4,6 +4,10 @@
 //        [--motion robots/unitree_g1/samples/walk_0.5.csv] [--fps 30] [--task walk_forward]
 // With --write-bodies DIR it only writes binding.json and episode.json (signed, for the curl flow).
 // The contributor and device keys are fresh random wallets unless --contributor-key/--device-key are given.
+// A CSV keeps no frame rate: give --fps 60 for the 60-fps G1 Moves clips (read at 30 they are another,
+// slower motion). An episode is its motion: the same file again is the same episode (200, the stored
+// attestation, whoever sends it); --fresh-copy 1 moves the whole motion to a random spot of the floor
+// (root x, y shifted by up to 1 m: the same physics, a new episodeHash), as scripts/run.sh does each run.
 import fs from "node:fs";
 import path from "node:path";
 import { verifyTypedData } from "ethers";
@@ -16,6 +20,18 @@ function args(argv) {
   return out;
 }
 
+// The same motion elsewhere on the (flat, uniform) floor: every frame's root x and y plus one random offset.
+function relocated(csv) {
+  const dx = Math.random() * 2 - 1, dy = Math.random() * 2 - 1;
+  return csv.split("\n").map((line) => {
+    if (line.trim() === "") return line;
+    const v = line.split(",");
+    v[0] = String(Number(v[0]) + dx);
+    v[1] = String(Number(v[1]) + dy);
+    return v.join(",");
+  }).join("\n");
+}
+
 async function main() {
   const a = args(process.argv);
   const domain = await gatewayDomain(a.url);
@@ -23,8 +39,9 @@ async function main() {
   const device = a.deviceKey ? new Wallet(a.deviceKey) : Wallet.createRandom();
   const now = Math.floor(Date.now() / 1000);
   const binding = await signDeviceBinding(domain, contributor, device.address, now);
+  const csv = fs.readFileSync(a.motion, "utf8");
   const episode = await signEpisode(domain, device, {
-    contributor: contributor.address, task: a.task, csv: fs.readFileSync(a.motion, "utf8"), fps: a.fps,
+    contributor: contributor.address, task: a.task, csv: a.freshCopy === "1" ? relocated(csv) : csv, fps: a.fps,
     capturedAt: now, scores: { V1: 0.9, V2: 0.85, V3: 0.8 }, diversity: 0.5,
   });
   if (a.writeBodies) {

@@ -2,13 +2,14 @@
 # The README's run command: set up, build, then start the HTTP gateway on its embedded defaults
 # (data in var/, config/gateway.toml, a development oracle keystore made on first run) and print a
 # ready-to-paste curl flow with real signatures (examples/submit_episode.mjs signs with ethers).
-# HAN_LISTEN=HOST:PORT overrides the address (default 127.0.0.1:8740). Ctrl-C or SIGTERM stops it.
+# HAN_LISTEN=HOST:PORT overrides the address (default 127.0.0.1:8740), HAN_RUN_DATA the data folder
+# (default var/). Ctrl-C or SIGTERM stops it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 HANCTL=./build/gateway/hanctl
-DATA=var
+DATA=${HAN_RUN_DATA:-var}
 LISTEN=${HAN_LISTEN:-127.0.0.1:8740}
 mkdir -p "$DATA/example"
 # Keys for the flow: made once, kept (mode 0600) next to the data so a rerun prints the same flow.
@@ -28,8 +29,9 @@ for _ in $(seq 1 600); do
 done
 cat "$DATA/example/serve.out"
 URL=$(sed -n 's/^listening on //p' "$DATA/example/serve.out")
-# A fresh contributor and device each run, so the bundled walk is a new submission for them.
-node examples/submit_episode.mjs --url "$URL" --write-bodies "$DATA/example" >/dev/null
+# A fresh contributor and device each run, and the bundled walk moved to a random spot of the floor (a new
+# episodeHash): the same file again would be the same episode, answered 200 with the first run's attestation.
+node examples/submit_episode.mjs --url "$URL" --write-bodies "$DATA/example" --fresh-copy 1 >/dev/null
 
 cat <<FLOW
 
