@@ -1,6 +1,7 @@
 // hanctl apikey create|revoke: API keys for the HTTP gateway (SPEC §9 roles). The registry keeps only
 // a SHA-256 of each key; the secret is printed once, on stdout, and nowhere else.
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -37,7 +38,12 @@ std::string random_hex(std::size_t bytes) {
   return hex;
 }
 
+// A key made in a mistyped folder would make a new, empty gateway there (a development keystore and a
+// registry) and the running one would refuse it: the folder must exist (a first run makes it first).
 han::gateway::GatewayHandle open(const ApiKeyOptions& o) {
+  if (std::error_code ec; !std::filesystem::is_directory(o.data_dir, ec))
+    throw ExitError{2, "--data-dir " + o.data_dir + " is not a folder: give the gateway's data folder (for a new "
+                       "gateway, create the folder first)"};
   const auto config = take(han::gateway::load_gateway_config(o.config), 2);
   auto gw = take(han::gateway::open_gateway(o.data_dir, config, false, o.db), 2);
   for (const auto& note : gw.notes) std::cerr << "apikey: " << note << "\n";

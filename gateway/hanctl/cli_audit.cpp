@@ -66,6 +66,8 @@ void run_audit(const AuditCli& o) {
   opts.gateway_url = o.gateway;
   opts.oracles = parse_address_list(o.oracles, "--oracles");
   opts.quorum = o.quorum;
+  if (!opts.oracles.empty() && o.quorum == 0 && o.rpc.empty())
+    throw ExitError{2, "--oracles needs --quorum M (or --rpc and --registry, to read it from ProofRegistry)"};
   opts.last_verified = read_state(o.state);
   std::optional<han::chain::RpcClient> rpc;
   if (!o.rpc.empty()) {

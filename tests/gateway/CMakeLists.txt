@@ -23,6 +23,9 @@ han_compiles_asio(http_accept_tests)
 # --- end HTTP server ---
 
 # hanctl on hostile JSON (issue 9): --batch isolation, no echo of unparsable input, duplicate keys.
+han_add_gtest(hanctl_operator_tests SOURCES test_cli_operator.cpp LABELS fast)
+target_compile_definitions(hanctl_operator_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
+add_dependencies(hanctl_operator_tests hanctl)
 han_add_gtest(hanctl_hostile_json_tests SOURCES test_cli_hostile_json.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hanctl_hostile_json_tests PRIVATE HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(hanctl_hostile_json_tests hanctl)
