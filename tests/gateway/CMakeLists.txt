@@ -20,6 +20,11 @@ han_compiles_asio(http_server_tests)
 # that it forks before any thread exists.
 han_add_gtest(http_accept_tests SOURCES test_http_accept.cpp LIBS han::gateway_http Boost::headers LABELS fast)
 han_compiles_asio(http_accept_tests)
+# The route table the server's Core registers, as JSON (tests/node/openapi_routes.mjs holds docs/openapi.yaml to it).
+add_executable(http_route_table print_routes.cpp)
+target_link_libraries(http_route_table PRIVATE han::gateway_http)
+target_include_directories(http_route_table PRIVATE ${CMAKE_SOURCE_DIR}/gateway/src/http)
+han_compiles_asio(http_route_table)
 # --- end HTTP server ---
 
 # hanctl on hostile JSON (issue 9): --batch isolation, no echo of unparsable input, duplicate keys.

@@ -20,6 +20,14 @@ foreach(t http_e2e http_bad_input_e2e http_idempotency_e2e http_overload_e2e mul
   endif()
   set_tests_properties(node_${t} PROPERTIES LABELS "node;slow" TIMEOUT 600)
 endforeach()
+
+# docs/openapi.yaml against the route table (no server, no gate run): every route documented, nothing else.
+if(HAN_NODE)
+  add_test(NAME node_openapi_routes COMMAND ${HAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/openapi_routes.mjs $<TARGET_FILE:http_route_table>)
+else()
+  add_test(NAME node_openapi_routes COMMAND sh -c "echo 'node_openapi_routes: FAILED: node is not installed (run scripts/setup.sh)' >&2; exit 1")
+endif()
+set_tests_properties(node_openapi_routes PROPERTIES LABELS "node;fast" TIMEOUT 60)
 # --- end HTTP end-to-end ---
 
 # --- secret hygiene (issue 9): the e2e flow with known secrets, then every log, answer and file searched ---
