@@ -111,7 +111,7 @@ components:
         rootHash: {$ref: "#/components/schemas/Bytes32"}
     EpisodeRequest:
       type: object
-      description: give exactly one of `motion` (SPEC §4.1 JSON) and `motionCsv` + `fps`
+      description: give exactly one of `motion` (SPEC §4.1 JSON) and `motionCsv` (with `fps`, default 30)
       required: [robot, task, contributor, capturedAt, submissionSignature, scores, diversity]
       additionalProperties: false
       properties:
@@ -121,7 +121,7 @@ components:
         capturedAt: {type: integer, description: "Unix seconds; ≤ now + 5 min and not older than the configured age"}
         motion: {type: object, description: "SPEC §4.1 JSON motion (quaternion wxyz)"}
         motionCsv: {type: string, description: "LAFAN1→G1 CSV, no header: x,y,z,qx,qy,qz,qw, then the joints"}
-        fps: {type: number, minimum: 10, maximum: 240, description: "frame rate of `motionCsv` (required with it); a JSON motion carries its own (a top-level fps is refused)"}
+        fps: {type: number, minimum: 10, maximum: 240, default: 30, description: "frame rate of `motionCsv` (SPEC §4.1: 30 fps unless told); a given fps must be a number in range. A JSON motion carries its own (a top-level fps is refused)"}
         episodeHash: {$ref: "#/components/schemas/Bytes32"}
         submissionSignature: {$ref: "#/components/schemas/Signature"}
         scores: {type: object, additionalProperties: {type: number, minimum: 0, maximum: 1}, description: "the configured score names (default V1, V2, V3)"}
@@ -271,7 +271,7 @@ paths:
     post:
       summary: Dry run of the gate (no attestation, nothing recorded)
       security: [{apiKey: []}]
-      description: "role ingest or auditor. Body: `motion`, or `motionCsv` with `fps`, as in
+      description: "role ingest or auditor. Body: `motion`, or `motionCsv` with `fps` (default 30), as in
         POST /v1/episodes; `robot`, when given, must be this gateway's; other fields are not read. A rejected
         motion is 200 with band 0 (nothing is recorded). Runs on the bounded validator pool."
       requestBody:
@@ -283,7 +283,7 @@ paths:
               properties:
                 motion: {type: object, description: "SPEC §4.1 JSON motion"}
                 motionCsv: {type: string}
-                fps: {type: number, minimum: 10, maximum: 240}
+                fps: {type: number, minimum: 10, maximum: 240, default: 30}
                 robot: {type: string}
       responses:
         "200": {description: the gate's numbers and band, content: {application/json: {schema: {$ref: "#/components/schemas/GateRun"}}}}

@@ -91,7 +91,10 @@ Result<std::uint64_t> captured_at(const json& body) {
   return it->get<std::uint64_t>();
 }
 
-// The motion: `motion` (SPEC §4.1 JSON object) or `motionCsv` + `fps`, exactly one of them.
+// SPEC §4.1: a CSV motion is 30 fps unless told (as `hanctl validate` and `hash-motion` read one).
+constexpr double kCsvDefaultFps = 30;
+
+// The motion: `motion` (SPEC §4.1 JSON object) or `motionCsv` (+ `fps`), exactly one of them.
 Result<validator::Motion> motion(const json& body, const RequestLimits& l) {
   validator::MotionLimits ml;
   ml.expected_joints = static_cast<int>(l.joint_names.size());
@@ -108,10 +111,13 @@ Result<validator::Motion> motion(const json& body, const RequestLimits& l) {
     m = validator::parse_motion_json(body["motion"].dump(), ml);
   } else {
     if (!body["motionCsv"].is_string()) return invalid("motionCsv", "must be a string");
+    // A given fps is checked (a number here, then in [10, 240] by the reader); only an absent one is 30.
     auto fps = body.find("fps");
-    if (fps == body.end()) return missing("fps");
-    if (!fps->is_number() || !std::isfinite(fps->get<double>())) return invalid("fps", "must be a number");
-    m = validator::parse_motion_csv(body["motionCsv"].get_ref<const std::string&>(), fps->get<double>(), ml);
+    if (fps != body.end() && (!fps->is_number() || !std::isfinite(fps->get<double>()))) {
+      return invalid("fps", "must be a number");
+    }
+    const double rate = fps == body.end() ? kCsvDefaultFps : fps->get<double>();
+    m = validator::parse_motion_csv(body["motionCsv"].get_ref<const std::string&>(), rate, ml);
   }
   if (!m) {
     const Error& e = m.error();

@@ -115,7 +115,6 @@ TEST_F(Provenance, ParseAndHashErrorsNameTheField) {
   expect_refused(without("scores"), 400, "missing_field", "scores");
   expect_refused(without("diversity"), 400, "missing_field", "diversity");
   expect_refused(without("motionCsv"), 400, "missing_field", "motion");
-  expect_refused(without("fps"), 400, "missing_field", "fps");
   auto with = [&](const char* key, json v) {
     json r = good;
     r[key] = std::move(v);
@@ -137,6 +136,26 @@ TEST_F(Provenance, ParseAndHashErrorsNameTheField) {
   expect_refused(with("episodeHash", Bytes32{}.hex()), 400, "episode_hash_mismatch", "episodeHash");
   expect_refused(with("motionCsv", csv + "1,2,3\n"), 400, "motion_column_count");
   expect_refused(json::array(), 400, "invalid_field");
+}
+
+// SPEC §4.1: a CSV motion is 30 fps unless told. Without `fps` the known episode (sent at 30) is that
+// episode: 200, nothing new, no gate run; a hash made at another rate is not its hash. A given fps is checked.
+TEST_F(Provenance, CsvWithoutFpsIsReadAt30) {
+  json untold = h->request(csv);
+  untold.erase("fps");
+  const std::string before = h->state();
+  const Answer a = h->pipeline->submit_episode(untold);
+  EXPECT_EQ(a.status, 200) << a.body.dump();
+  EXPECT_EQ(a.body["typedData"]["message"].value("episodeHash", ""), csv_hash(csv).hex()) << a.body.dump();
+  EXPECT_EQ(h->state(), before);
+  validator::MotionLimits limits;
+  untold["episodeHash"] = validator::episode_hash(validator::parse_motion_csv(csv, 60, limits).value()).hex();
+  expect_refused(untold, 400, "episode_hash_mismatch", "episodeHash");
+  json given = h->request(csv);
+  given["fps"] = "30";
+  expect_refused(given, 400, "invalid_field", "fps");
+  given["fps"] = nullptr;
+  expect_refused(given, 400, "invalid_field", "fps");
 }
 
 // Over episodes.max_duration_s the refusal says how to submit it: in segments.

@@ -90,7 +90,9 @@ try {
     ["no motion at all", P(mut((b) => delete b.motionCsv)), 400, "missing_field", "motion"],
     ["motionCsv not a string", P(mut((b) => (b.motionCsv = 42))), 400, "invalid_field", "motionCsv"],
     ["motion not an object", P(mut((b) => { delete b.motionCsv; delete b.fps; b.motion = "walk"; })), 400, "invalid_field", "motion"],
-    ["CSV without fps", P(mut((b) => delete b.fps)), 400, "missing_field", "fps"],
+    // Without fps a CSV is read at 30 (SPEC §4.1): the hash signed at 60 fps is not its hash.
+    ["CSV without fps, hashed at 60", P(await signedBy(device, { fps: 60 }).then(({ fps, ...b }) => b)), 400, "episode_hash_mismatch", "episodeHash"],
+    ["fps a string", P(mut((b) => (b.fps = "30"))), 400, "invalid_field", "fps"],
     ["fps below 10", P(mut((b) => (b.fps = 5))), 400, null, "fps"],
     ["fps above 240", P(mut((b) => (b.fps = 1000))), 400, null, "fps"],
     ["NaN in the motion", P(mut((b) => (b.motionCsv = csvWith(3, 9, "nan")))), 400, null, /^motionCsv/],
