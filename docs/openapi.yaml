@@ -675,7 +675,8 @@ paths:
     get:
       summary: Prometheus text (requests by route and status, latency, episodes by band, MPJPE and foot-skate histograms, queue depth, validator seconds, log size, signatures made)
       description: "han_http_requests_total{route,method,status}, han_http_request_duration_seconds{route},
-        han_episodes_total{band,status}, han_episode_mpjpe_mm and han_episode_foot_skate_cm_s,
+        han_episodes_total{band,status}, han_episode_mpjpe_mm and han_episode_foot_skate_cm_s (the gate's numbers of
+        every submitted episode it ran: 201 accepted and 422 rejected; a 200 replay is not gated again),
         han_validator_seconds, han_validation_queue_depth, han_validation_running, han_overload_refusals_total{reason},
         han_log_size, han_oracle_signatures_made (docs/gateway_http.md)"
       responses:

@@ -12,7 +12,7 @@ set_tests_properties(node_crosscheck PROPERTIES LABELS "node;slow" TIMEOUT 300)
 
 # --- HTTP end-to-end (g-http): the real `hanctl serve` on a free loopback port, checked with ethers,
 # eth-sig-util and an independent RFC 9162 verifier. Each runs few gate runs (short motions where it can).
-foreach(t http_e2e http_bad_input_e2e http_idempotency_e2e http_overload_e2e multi_instance_pg_e2e)
+foreach(t http_e2e http_bad_input_e2e http_idempotency_e2e http_overload_e2e http_metrics_e2e multi_instance_pg_e2e)
   if(HAN_NODE)
     add_test(NAME node_${t} COMMAND ${HAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.mjs $<TARGET_FILE:hanctl>)
   else()

@@ -51,6 +51,15 @@ const std::string& method_label(const std::string& method) {
   return kOther;
 }
 
+// The gate's numbers of every submission it ran, accepted or rejected: a rejected episode was measured too,
+// and a shift in what is rejected is what an operator watches these for.
+bool gated(int status) { return status == 201 || status == 422; }
+
+std::string gated_help(const char* what, const char* unit) {
+  return std::string(what) + " the gate measured on each submitted episode it ran, accepted (201) or rejected (422); "
+         "a 200 replay is not gated again (" + unit + ")";
+}
+
 }  // namespace
 
 Metrics::Metrics(Probes probes)
@@ -60,8 +69,8 @@ Metrics::Metrics(Probes probes)
       latency_(prometheus::BuildHistogram().Name("han_http_request_duration_seconds").Help("HTTP request latency by route").Register(*reg_)),
       episodes_(prometheus::BuildCounter().Name("han_episodes_total").Help("Answered episode submissions by band and status").Register(*reg_)),
       refusals_(prometheus::BuildCounter().Name("han_overload_refusals_total").Help("Requests refused with 429/503 by reason").Register(*reg_)),
-      mpjpe_(single_histogram(*reg_, "han_episode_mpjpe_mm", "MPJPE of gated episodes (mm)", {10, 20, 30, 40, 50, 60, 80, 100, 150, 200, 400})),
-      skate_(single_histogram(*reg_, "han_episode_foot_skate_cm_s", "Foot skate of gated episodes (cm/s)", {0.5, 1, 2, 3, 5, 8, 12, 20, 40})),
+      mpjpe_(single_histogram(*reg_, "han_episode_mpjpe_mm", gated_help("MPJPE", "mm"), {10, 20, 30, 40, 50, 60, 80, 100, 150, 200, 400})),
+      skate_(single_histogram(*reg_, "han_episode_foot_skate_cm_s", gated_help("Foot skate", "cm/s"), {0.5, 1, 2, 3, 5, 8, 12, 20, 40})),
       validator_(single_histogram(*reg_, "han_validator_seconds", "Wall time of one pooled validator job", latency_buckets())),
       waiting_(single_gauge(*reg_, "han_validation_queue_depth", "Validation jobs waiting for a worker")),
       running_(single_gauge(*reg_, "han_validation_running", "Validation jobs running")),
@@ -75,7 +84,7 @@ void Metrics::request(const std::string& route, const std::string& method, int s
 
 void Metrics::episode(int status, const nlohmann::json& body) {
   episodes_.Add({{"band", band_label(body)}, {"status", std::to_string(status)}}).Increment();
-  if (status != 201) return;  // histograms count each episode once, when it is first gated and accepted
+  if (!gated(status)) return;
   if (auto v = metric(body, "mpjpeMicrometers", 1000)) mpjpe_.Observe(*v);
   if (auto v = metric(body, "footSkateMicrometersPerSecond", 10000)) skate_.Observe(*v);
 }

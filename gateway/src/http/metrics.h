@@ -27,7 +27,8 @@ class Metrics {
   explicit Metrics(Probes probes);
 
   void request(const std::string& route, const std::string& method, int status, double seconds);
-  /// One answered POST /v1/episodes (201/200/422): its band and gate numbers.
+  /// One answered POST /v1/episodes: its band and status; the gate's numbers of a 201 or a 422 (a 200
+  /// answers a stored attestation, gated when it was first accepted).
   void episode(int status, const nlohmann::json& body);
   void validator_seconds(double seconds);
   void refusal(const std::string& reason);  ///< 429/503 by reason (rate, client queue, queue, draining)
