@@ -38,3 +38,8 @@ target_link_libraries(quorum_unit_tests PRIVATE han::gateway han::registry GTest
 target_include_directories(quorum_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/registry ${CMAKE_SOURCE_DIR}/gateway/src)
 add_test(NAME quorum_unit_tests COMMAND quorum_unit_tests)
 set_tests_properties(quorum_unit_tests PROPERTIES LABELS "fast")
+
+# chain::http_request's deadline over the name lookup too (fast; a replaced resolver, internal).
+han_add_gtest(http_client_tests SOURCES test_http_client.cpp LIBS han::chain Boost::headers LABELS fast)
+target_include_directories(http_client_tests PRIVATE ${CMAKE_SOURCE_DIR}/gateway/chain/src)
+han_compiles_asio(http_client_tests)

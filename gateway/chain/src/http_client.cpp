@@ -1,10 +1,20 @@
 #include "han/chain/http_client.h"
 
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <system_error>
+#include <thread>
+
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+
+#include "http_resolve.h"
 
 namespace han::chain {
 
@@ -42,23 +52,90 @@ http::request<http::string_body> request_of(const HttpUrl& server, const HttpReq
   return req;
 }
 
+using Deadline = std::chrono::steady_clock::time_point;
+
+// Where a lookup's answer meets its caller: shared, as a lookup past the deadline outlives the call.
+struct Lookup {
+  std::mutex mu;
+  std::condition_variable done;
+  std::optional<Result<detail::Endpoints>> answer;
+};
+
+// A numeric host needs no lookup: getaddrinfo with AI_NUMERICHOST answers at once, or refuses a name.
+std::optional<detail::Endpoints> numeric_endpoints(const HttpUrl& server) {
+  boost::asio::io_context io;
+  tcp::resolver resolver(io);
+  beast::error_code ec;
+  const auto found =
+      resolver.resolve(server.host, server.port, tcp::resolver::numeric_host | tcp::resolver::numeric_service, ec);
+  if (ec) return std::nullopt;
+  return detail::Endpoints(found.begin(), found.end());
+}
+
+// Lookups past their deadline still hold a thread each; while DNS is down, new ones are refused beyond this.
+constexpr int kMaxLookups = 64;
+std::atomic<int> lookups_in_flight{0};
+
+// getaddrinfo cannot be interrupted: Asio's async_resolve runs it on a private thread, its cancel() reaches
+// only a lookup not yet begun, and both io_context::run() and the resolver's destructor wait for one in
+// progress. So the lookup runs on a detached thread of its own and the caller waits for it only until the
+// deadline; one that outlives the deadline ends on its own (resolv.conf's timeout × attempts), unheard.
+Result<detail::Endpoints> resolve_until(const HttpUrl& server, const detail::Resolve& resolve, Deadline deadline) {
+  if (auto numeric = numeric_endpoints(server)) return std::move(*numeric);
+  if (lookups_in_flight.fetch_add(1) >= kMaxLookups) {
+    --lookups_in_flight;
+    return make_error("http_unreachable", server.origin() + ": too many name lookups in progress", "url");
+  }
+  auto lookup = std::make_shared<Lookup>();
+  try {
+    std::thread([lookup, resolve, host = server.host, port = server.port] {
+      auto answer = resolve(host, port);
+      --lookups_in_flight;
+      std::lock_guard lock(lookup->mu);
+      lookup->answer = std::move(answer);
+      lookup->done.notify_all();
+    }).detach();
+  } catch (const std::system_error& e) {
+    --lookups_in_flight;
+    return make_error("http_unreachable", server.origin() + ": no thread for the name lookup (" + e.what() + ")",
+                      "url");
+  }
+  std::unique_lock lock(lookup->mu);
+  if (!lookup->done.wait_until(lock, deadline, [&] { return lookup->answer.has_value(); }))
+    return make_error("http_unreachable", server.origin() + ": name resolution timed out", "url");
+  return std::move(*lookup->answer);
+}
+
 }  // namespace
 
+namespace detail {
+
+Result<Endpoints> resolve_by_name(const std::string& host, const std::string& port) {
+  boost::asio::io_context io;
+  tcp::resolver resolver(io);
+  beast::error_code ec;
+  const auto found = resolver.resolve(host, port, ec);
+  if (ec) return make_error("http_unreachable", "http://" + host + ":" + port + ": " + ec.message(), "url");
+  return Endpoints(found.begin(), found.end());
+}
+
 // Beast's stream timeouts apply to asynchronous operations only (a blocking connect, write or read waits
-// as long as the peer likes): the exchange runs as one chain of them, so `timeout` bounds it all.
-Result<HttpResponse> http_request(const HttpUrl& server, const HttpRequest& r) {
+// as long as the peer likes): the exchange runs as one chain of them, under what the lookup left of
+// `timeout`, so `timeout` bounds it all.
+Result<HttpResponse> http_request(const HttpUrl& server, const HttpRequest& r, const Resolve& resolve) {
   try {
+    const Deadline deadline = std::chrono::steady_clock::now() + r.timeout;
+    auto endpoints = resolve_until(server, resolve, deadline);
+    if (!endpoints) return endpoints.error();
     boost::asio::io_context io;
-    tcp::resolver resolver(io);
     beast::tcp_stream stream(io);
-    const auto endpoints = resolver.resolve(server.host, server.port);
     auto req = request_of(server, r);
     beast::flat_buffer buffer;
     http::response_parser<http::string_body> parser;
     parser.body_limit(r.body_limit);
     beast::error_code failed;
-    stream.expires_after(r.timeout);
-    stream.async_connect(endpoints, [&](beast::error_code ec, const tcp::endpoint&) {
+    stream.expires_at(deadline);
+    stream.async_connect(*endpoints, [&](beast::error_code ec, const tcp::endpoint&) {
       if (ec) return void(failed = ec);
       http::async_write(stream, req, [&](beast::error_code ec, std::size_t) {
         if (ec) return void(failed = ec);
@@ -73,6 +150,12 @@ Result<HttpResponse> http_request(const HttpUrl& server, const HttpRequest& r) {
   } catch (const boost::system::system_error& e) {
     return make_error("http_unreachable", server.origin() + ": " + e.code().message(), "url");
   }
+}
+
+}  // namespace detail
+
+Result<HttpResponse> http_request(const HttpUrl& server, const HttpRequest& r) {
+  return detail::http_request(server, r, detail::resolve_by_name);
 }
 
 }  // namespace han::chain

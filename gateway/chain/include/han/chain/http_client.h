@@ -1,8 +1,9 @@
 // A small blocking HTTP/1.1 client (Boost.Beast): one short-lived connection per request, bounded by a
-// deadline. The JSON-RPC client, the quorum leader (calls to its co-signers) and `hanctl audit --gateway`
-// use it. Library code: unreachable servers are Errors, never exceptions.
+// deadline (the name lookup, connect, send and receive together). The JSON-RPC client, the quorum leader
+// (calls to its co-signers) and `hanctl audit --gateway` use it. Library code: unreachable servers are
+// Errors, never exceptions.
 //
-// Error codes: invalid_url (field "url"), http_unreachable (connect/send/receive failed or timed out).
+// Error codes: invalid_url (field "url"), http_unreachable (lookup/connect/send/receive failed or timed out).
 #pragma once
 
 #include <chrono>
@@ -30,7 +31,7 @@ struct HttpRequest {
   std::string target = "/";     ///< path and query
   std::string body;             ///< sent as application/json when not empty
   std::string bearer;           ///< `Authorization: Bearer …` when not empty (never logged)
-  std::chrono::milliseconds timeout{10000};
+  std::chrono::milliseconds timeout{10000};  ///< for the whole request, the name lookup included
   std::size_t body_limit = 64u << 20;
 };
 
