@@ -28,24 +28,63 @@ std::optional<std::uint64_t> number_of(const json& j, const char* key) {
   return it->get<std::uint64_t>();
 }
 
+// A co-signer's refusal text goes into the leader's 503 detail, to its clients and their logs: a broken or
+// hostile co-signer must not make that megabytes, nor carry control characters to a terminal.
+constexpr std::size_t kRefusalChars = 200;       // bytes kept of each string copied from a refusal
+constexpr std::size_t kRefusalDifferences = 16;  // more than a MotionAttestation has fields
+
+bool is_control(unsigned char c, unsigned char next) {
+  return c < 0x20 || c == 0x7f || (c == 0xc2 && next >= 0x80 && next <= 0x9f);  // C0, DEL, C1 (U+0080–U+009F)
+}
+
+// At most kRefusalChars bytes of `s` (valid UTF-8: nlohmann's parser checks it, the dump replaces), cut
+// before a character, not inside one; control characters as '?'.
+std::string bounded(const std::string& s) {
+  std::size_t end = std::min(s.size(), kRefusalChars);
+  while (end > 0 && end < s.size() && (static_cast<unsigned char>(s[end]) & 0xc0) == 0x80) --end;
+  std::string out;
+  for (std::size_t i = 0; i < end; ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const auto next = i + 1 < end ? static_cast<unsigned char>(s[i + 1]) : 0;
+    if (!is_control(c, next)) {
+      out += s[i];
+    } else {
+      out += '?';
+      if (c == 0xc2) ++i;
+    }
+  }
+  return end < s.size() ? out + "..." : out;
+}
+
+std::string bounded_string_of(const json& j, const char* key) { return bounded(string_of(j, key)); }
+
 std::string dump_of(const json& j, const char* key) {
   const auto it = j.find(key);
-  return it == j.end() ? "null" : it->dump(-1, ' ', false, json::error_handler_t::replace);
+  return it == j.end() ? "null" : bounded(it->dump(-1, ' ', false, json::error_handler_t::replace));
 }
 
 std::string difference_text(const json& d) {
   if (!d.is_object()) return "";
-  return " (" + string_of(d, "field") + ": leader " + dump_of(d, "leader") + ", co-signer " + dump_of(d, "cosigner") + ")";
+  return " (" + bounded_string_of(d, "field") + ": leader " + dump_of(d, "leader") + ", co-signer " +
+         dump_of(d, "cosigner") + ")";
+}
+
+std::string differences_text(const json& diffs) {
+  std::string text;
+  for (std::size_t i = 0; i < std::min(diffs.size(), kRefusalDifferences); ++i) text += difference_text(diffs[i]);
+  if (diffs.size() > kRefusalDifferences)
+    text += " (and " + std::to_string(diffs.size() - kRefusalDifferences) + " more differences)";
+  return text;
 }
 
 std::string refusal_of(const std::string& url, const chain::HttpResponse& res) {
   const json body = json::parse(res.body, nullptr, false);
-  const std::string code = string_of(body, "error");
+  const std::string code = bounded_string_of(body, "error");
   if (code.empty()) return url + ": HTTP " + std::to_string(res.status);
   std::string text = url + ": " + code;
   if (const auto diffs = body.find("differences"); diffs != body.end() && diffs->is_array()) {
-    for (const auto& d : *diffs) text += difference_text(d);
-  } else if (const std::string detail = string_of(body, "detail"); !detail.empty()) {
+    text += differences_text(*diffs);
+  } else if (const std::string detail = bounded_string_of(body, "detail"); !detail.empty()) {
     text += " (" + detail + ")";
   }
   return text;

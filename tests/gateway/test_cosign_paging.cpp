@@ -408,6 +408,58 @@ TEST_F(CosignPaging, MalformedRefusalIsARefusalNotACrash) {
   }
 }
 
+// A co-signer's refusal is copied into the leader's 503 (and so to its clients and their logs): one of
+// megabytes is cut to 200 bytes a string and 16 differences, never inside a UTF-8 character, with no
+// control character left; before, the whole of it was copied.
+TEST_F(CosignPaging, OversizedRefusalIsCappedInTheLeadersAnswer) {
+  const std::string huge(1u << 20, 'x');
+  std::string accents = "a";  // "é" is 2 bytes: byte 200 falls inside one
+  for (int i = 0; i < 100000; ++i) accents += "\u00e9";
+  json diffs = json::array();
+  for (int i = 0; i < 2000; ++i)
+    diffs.push_back({{"field", huge.substr(0, 1000)},
+                     {"leader", huge.substr(0, 2000)},
+                     {"cosigner", "\x1b[31m" + accents.substr(0, 999)}});
+  const std::vector<json> cases = {
+      {{"error", huge}, {"detail", "d"}},
+      {{"error", "x"}, {"detail", accents}},
+      {{"error", "x\x1b]0;title\x07"}, {"detail", "line\nbreak\x7f\u0085"}},
+      {{"error", "attestation_differs"}, {"differences", diffs}}};
+  constexpr std::size_t kBound = 16 * 1024;  // 16 differences of 3 strings of about 200 bytes, and the URL
+  grow_log(3);
+  for (const auto& refusal : cases) {
+    const std::string body = refusal.dump();
+    FakeCosigner fake([&body](const std::string&, const json&) { return FakeCosigner::Reply{409, body}; });
+    lead(fake.port());
+    const Answer a = leader->pipeline->make_checkpoint();
+    EXPECT_EQ(a.body.value("error", ""), "quorum_not_met") << a.body.dump().substr(0, 300);
+    EXPECT_NO_THROW((void)a.body.dump());  // the strict dump throws on invalid UTF-8
+    const std::string detail = a.body.value("detail", "");
+    EXPECT_LT(detail.size(), kBound) << body.substr(0, 100);
+    EXPECT_EQ(std::count_if(detail.begin(), detail.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }), 0)
+        << detail;
+    EXPECT_EQ(detail.find("\u0085"), std::string::npos) << detail;
+    const Bytes32 digest = keccak256(std::string_view("an attestation"));
+    const Collected c = client->attestation(json::object(), json::object(), json::object(), digest, std::nullopt);
+    ASSERT_EQ(c.refusals.size(), 1u);
+    EXPECT_LT(c.refusals.front().size(), kBound);
+    EXPECT_NO_THROW((void)json(c.refusals.front()).dump());
+  }
+  const auto detail_of = [&](const json& refusal) {
+    FakeCosigner fake([body = refusal.dump()](const std::string&, const json&) {
+      return FakeCosigner::Reply{409, body};
+    });
+    lead(fake.port());
+    return leader->pipeline->make_checkpoint().body.value("detail", "");
+  };
+  const std::string many = detail_of(cases[3]);
+  EXPECT_NE(many.find("(and 1984 more differences)"), std::string::npos) << many.substr(0, 300);
+  EXPECT_NE(many.find(R"(co-signer "\u001b[31ma)"), std::string::npos) << many.substr(0, 300);  // escaped by the dump
+  const std::string controls = detail_of(cases[2]);
+  // C0, DEL and C1 controls as '?' (split: "??)" is a trigraph)
+  EXPECT_NE(controls.find(": x?]0;title? (line?break?" "?)"), std::string::npos) << controls;
+}
+
 // The checkpoint timer's thread has no caller: an exception in signing is logged and the next tick tries
 // again, instead of std::terminate.
 TEST_F(CosignPaging, CheckpointTimerOutlivesAnExceptionInSigning) {
