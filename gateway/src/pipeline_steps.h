@@ -23,6 +23,7 @@ struct Assessed {
   validator::GateResult gate;
   eip712::PhysicsMetrics physics;
   registry::GateMetrics metrics;  ///< the gate run's numbers the record keeps (a retry: the reserved run's)
+  registry::WeightFactors weight;  ///< Eq. 1's factors the record keeps (a retry: the reserved run's)
   double quality = 0;
   std::vector<std::string> flags;
 };

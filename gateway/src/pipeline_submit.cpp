@@ -101,6 +101,28 @@ std::optional<registry::GateMetrics> reserved_metrics_of(const json& j) {
   return m;
 }
 
+// Eq. 1's factors as a reservation keeps them: the band multiplier from the band schedule of the gate that
+// the attestation's validatorId stands for (the schedule is part of it), the task weight and diversity gain
+// those the first attempt ran under, so that a retry on a reconfigured gateway records the weight the first
+// attempt would have.
+json reserved_weight_json(const registry::WeightFactors& w) {
+  return {{"taskWeight", w.task_weight},
+          {"diversityMultiplier", w.diversity_multiplier},
+          {"bandMultiplier", w.band_multiplier}};
+}
+
+std::optional<registry::WeightFactors> reserved_weight_of(const json& j) {
+  if (!j.is_object()) return std::nullopt;
+  registry::WeightFactors w;
+  for (auto [key, field] : {std::pair{"taskWeight", &w.task_weight},
+                            std::pair{"diversityMultiplier", &w.diversity_multiplier},
+                            std::pair{"bandMultiplier", &w.band_multiplier}}) {
+    if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>())) return std::nullopt;
+    *field = j[key].get<double>();
+  }
+  return w;
+}
+
 // The gate's reasons as stored text (whatever the validator's reason type: text or {code, …}).
 template <typename R>
 std::string reason_text(const R& r) {
@@ -231,14 +253,16 @@ Result<std::vector<Signature>> sign_attestation(const Pipeline::Impl& p, const A
 // What a reservation keeps so that a retry (or another instance) signs the same message again: the
 // attestation as typed data, the novelty and Q it was derived from (both vary with the corpus), the
 // request's scores and diversity (what the co-signers derive Q and the weight from), and the gate run's
-// metrics (a retry on a reconfigured gate records the run its attestation's validatorId stands for).
+// metrics and weight factors (a retry on a reconfigured gate records the run its attestation's validatorId
+// stands for).
 std::string reservation_message(const Pipeline::Impl& p, const eip712::MotionAttestation& att, const Assessed& a) {
   return json{{"typedData", eip712::to_typed_data(att, p.domain())},
               {"quality", a.quality},
               {"novelty", a.novelty ? json(*a.novelty) : json(nullptr)},
               {"scores", a.request.scores},
               {"diversity", a.request.diversity},
-              {"metrics", reserved_metrics_json(a.metrics)}}
+              {"metrics", reserved_metrics_json(a.metrics)},
+              {"weight", reserved_weight_json(a.weight)}}
       .dump();
 }
 
@@ -263,7 +287,26 @@ Status restore_metrics(Assessed& a, const json& doc, const eip712::MotionAttesta
   return ok_status();
 }
 
-// The attestation an earlier reservation was made for, its novelty, Q and gate metrics put back into `a`.
+registry::WeightFactors weight_of(const Pipeline::Impl& p, const Assessed& a, int band) {
+  return weight_factors(a.request.task, a.request.diversity, band, p.deps.config.quality,
+                        p.deps.gate->config().bands);
+}
+
+// The reserved weight factors put back into `a`. A reservation made before the message kept them gets this
+// configuration's for the reserved band, as before (the same unless the gateway was reconfigured in between).
+Status restore_weight(const Pipeline::Impl& p, Assessed& a, const json& doc, const eip712::MotionAttestation& att) {
+  if (!doc.contains("weight")) {
+    a.weight = weight_of(p, a, att.band);
+    return ok_status();
+  }
+  auto weight = reserved_weight_of(doc["weight"]);
+  if (!weight) return make_error("reservation_unreadable", "the signing reservation's weight cannot be read", "digest");
+  a.weight = *weight;
+  return ok_status();
+}
+
+// The attestation an earlier reservation was made for, its novelty, Q, gate metrics and weight factors put
+// back into `a`.
 // A request for another contributor, task, scores or diversity is refused naming the field; a reservation
 // from before schema 4 kept only its timestamp, so the rest is derived again (and may differ:
 // signing_conflict).
@@ -281,22 +324,18 @@ Result<eip712::MotionAttestation> reserved_attestation(const Pipeline::Impl& p, 
     return make_error("reservation_differs", "this episode's attestation was reserved with another " + *field,
                       *field);
   if (auto s = restore_metrics(a, doc, *att); !s) return s.error();
+  if (auto s = restore_weight(p, a, doc, *att); !s) return s.error();
   a.quality = doc["quality"].get<double>();
   a.novelty = doc["novelty"].is_null() ? std::nullopt : std::optional<double>(doc["novelty"].get<double>());
   return *att;
-}
-
-registry::WeightFactors weight_of(const Pipeline::Impl& p, const Assessed& a, int band) {
-  return weight_factors(a.request.task, a.request.diversity, band, p.deps.config.quality,
-                        p.deps.gate->config().bands);
 }
 
 Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, Assessed& a, const json& body) {
   registry::Registry& reg = *p.deps.registry;
   const ByteView subject = a.episode_hash.view();
   // What the registry would refuse to store (a non-finite Q, N or factor: 400 naming it) is never reserved.
-  if (auto s = registry::check_scores(a.quality, a.novelty, weight_of(p, a, validator::band_number(a.gate.band))); !s)
-    return s.error();
+  a.weight = weight_of(p, a, validator::band_number(a.gate.band));
+  if (auto s = registry::check_scores(a.quality, a.novelty, a.weight); !s) return s.error();
   // One atomic step for every instance on this database: an earlier reservation (a retry's, or another
   // instance's attempt) wins, and its attestation is rebuilt exactly as it was reserved.
   auto att = attestation_of(a, p.now());
@@ -311,7 +350,6 @@ Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, Assessed& a, const jso
     if (eip712::digest(att, p.domain()) != reserved->digest)
       return make_error("signing_conflict", "a different digest was already reserved for this subject", "digest");
   }
-  const registry::WeightFactors weight = weight_of(p, a, att.band);
   registry::AcceptRequest r;
   r.attestation = att;
   r.signatures = reserved->signatures;
@@ -325,7 +363,7 @@ Result<registry::AcceptOutcome> attest(Pipeline::Impl& p, Assessed& a, const jso
   r.quality = a.quality;
   r.novelty = a.novelty;
   r.near_duplicate = a.novelty && *a.novelty < p.deps.config.quality.near_duplicate_below;
-  r.weight = weight;
+  r.weight = a.weight;
   r.flags = a.flags;
   r.embedding = a.request.embedding;
   auto out = reg.accept_episode(r);

@@ -137,11 +137,12 @@ TEST(PipelineAccept, RetryAfterTheCorpusChangedSignsTheReservedAttestation) {
   EXPECT_EQ(e[0].novelty, e[1].novelty);
 }
 
-// The gate `shared_gate()` with other tracking gains: other metrics, another validatorId (an operator's
-// reconfiguration between an attempt and its retry).
+// The gate `shared_gate()` with other tracking gains and band multipliers: other metrics, other weights,
+// another validatorId (an operator's reconfiguration between an attempt and its retry).
 std::shared_ptr<const validator::Gate> reconfigured_gate() {
   validator::GateConfig c = shared_gate()->config();
   c.tracker.kp_per_limit = 3.0;
+  for (double& m : c.bands.multipliers) m /= 2;
   return std::make_shared<const validator::Gate>(validator::Gate::create(shared_gate()->robot(), c).value());
 }
 
@@ -219,6 +220,34 @@ TEST(PipelineAccept, RetryOfAReservationWithoutMetricsComparesWithTheSignedPhysi
   ASSERT_EQ(retry.status, 201) << retry.body.dump();
   EXPECT_EQ(retry.body["digest"], t.reserved->digest.hex());
   EXPECT_EQ(t.physics_flags(), 0);
+}
+
+// The retry records the weight of the reserved run: Q · w(task) · α(Δ) · m(band) with the band schedule of
+// the gate its validatorId stands for and the task weight it ran under, not the reconfigured gateway's.
+TEST(PipelineAccept, RetryOnAReconfiguredGateRecordsTheReservedRunsWeight) {
+  ReservedThenReconfigured t;
+  t.h.config.quality.default_task_weight = 0.25;
+  const Answer retry = t.retry();
+  ASSERT_EQ(retry.status, 201) << retry.body.dump();
+  const auto band = retry.body["band"].get<std::size_t>();
+  const double reserved_m = shared_gate()->config().bands.multipliers[band];
+  ASSERT_NE(reserved_m, t.gate->config().bands.multipliers[band]);
+  const auto e = t.h.registry->eligibility(t.h.contributor.address()).value();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_DOUBLE_EQ(e[0].weight, e[0].quality * 1.0 * 1.0 * reserved_m);
+}
+
+// A reservation that kept no weight (before it was kept) records this configuration's for the reserved band.
+TEST(PipelineAccept, RetryOfAReservationWithoutWeightRecordsThisConfigurationsWeight) {
+  ReservedThenReconfigured t;
+  t.rewrite_message([](json& doc) { doc.erase("weight"); });
+  t.h.config.quality.default_task_weight = 0.25;
+  const Answer retry = t.retry();
+  ASSERT_EQ(retry.status, 201) << retry.body.dump();
+  const auto band = retry.body["band"].get<std::size_t>();
+  const auto e = t.h.registry->eligibility(t.h.contributor.address()).value();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_DOUBLE_EQ(e[0].weight, e[0].quality * 0.25 * 1.0 * t.gate->config().bands.multipliers[band]);
 }
 
 // A non-finite metric is kept as a word (JSON has no NaN or infinity) and recorded as that number.
