@@ -2,18 +2,17 @@
 // G21). No DNS server can be made to hang offline, so a lookup that hangs is a replaced resolver
 // (detail::Resolve); what the real one does is tested with a numeric host and a name that cannot resolve.
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
-#include <stdexcept>
 #include <string>
 #include <thread>
 
 #include "han/chain/http_client.h"
 #include "http_resolve.h"
+#include "loopback_listener.h"
 
 using namespace han;
 using namespace han::chain;
@@ -26,16 +25,7 @@ namespace {
 // request connects and then waits for an answer that never comes; true: one request gets "200 ok".
 class Listener {
  public:
-  explicit Listener(bool answer) {
-    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t len = sizeof addr;
-    if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), len) != 0 || ::listen(fd_, 4) != 0 ||
-        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len) != 0)
-      throw std::runtime_error("listener: cannot listen");
-    port_ = ntohs(addr.sin_port);
+  explicit Listener(bool answer) : fd_(test::listen_on_loopback(port_, 4)) {
     if (answer) thread_ = std::thread([this] { answer_one(); });
   }
   ~Listener() {
@@ -64,8 +54,8 @@ class Listener {
     ::close(c);
   }
 
-  int fd_ = -1;
   std::uint16_t port_ = 0;
+  int fd_ = -1;
   std::thread thread_;
 };
 
@@ -85,6 +75,14 @@ detail::Resolve slow_resolver(milliseconds delay, Result<detail::Endpoints> answ
   };
 }
 
+// A request that failed as the client reports an unreachable server, its detail holding `says`.
+void expect_unreachable(const Result<HttpResponse>& r, const std::string& says) {
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, "http_unreachable");
+  EXPECT_EQ(r.error().field, "url");
+  EXPECT_NE(r.error().detail.find(says), std::string::npos) << r.error().detail;
+}
+
 long long ms_since(Clock::time_point began) {
   return std::chrono::duration_cast<milliseconds>(Clock::now() - began).count();
 }
@@ -96,10 +94,7 @@ TEST(HttpClient, NameLookupThatHangsIsCutAtTheTimeout) {
   const auto began = Clock::now();
   const auto r = detail::http_request(HttpUrl{"cosigner.example", "8080", "/"}, get(milliseconds(300)), hangs);
   const auto took = ms_since(began);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, "http_unreachable");
-  EXPECT_EQ(r.error().field, "url");
-  EXPECT_NE(r.error().detail.find("name resolution timed out"), std::string::npos) << r.error().detail;
+  expect_unreachable(r, "name resolution timed out");
   EXPECT_LT(took, 1500) << took << " ms";
 }
 
@@ -110,8 +105,7 @@ TEST(HttpClient, LookupAndExchangeShareOneDeadline) {
   const auto began = Clock::now();
   const auto r = detail::http_request(HttpUrl{"cosigner.example", silent.port(), "/"}, get(milliseconds(1200)), slow);
   const auto took = ms_since(began);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, "http_unreachable");
+  expect_unreachable(r, "http://cosigner.example:");
   EXPECT_GE(took, 1100) << took << " ms";
   EXPECT_LT(took, 1800) << took << " ms (a timeout of its own after the lookup: 2200)";
 }
@@ -141,10 +135,7 @@ TEST(HttpClient, RealResolverNumericHostWorksAndAnUnresolvableNameFailsInTime) {
   const auto began = Clock::now();
   const auto r = http_request(HttpUrl{"no-such-host.invalid", "80", "/"}, get(milliseconds(2000)));
   const auto took = ms_since(began);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, "http_unreachable");
-  EXPECT_EQ(r.error().field, "url");
-  EXPECT_NE(r.error().detail.find("http://no-such-host.invalid:80"), std::string::npos) << r.error().detail;
+  expect_unreachable(r, "http://no-such-host.invalid:80");
   EXPECT_LT(took, 3000) << took << " ms";
 }
 

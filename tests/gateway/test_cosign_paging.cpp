@@ -5,7 +5,6 @@
 // checkpoint request, whose root the co-signer computes itself. A real leader pipeline (its CosignClient)
 // talks to a real co-signer server on loopback; the leader's log is filled straight through its registry
 // (no gate run), with a page of 8 entries and a 4 KiB body limit (about 50 entries in one body).
-#include <netinet/in.h>
 #include <poll.h>
 #include <sqlite3.h>
 #include <sys/socket.h>
@@ -22,6 +21,7 @@
 #include "han/gateway/http/serve.h"
 #include "han/registry/merkle.h"
 #include "http/checkpoint_timer.h"
+#include "loopback_listener.h"
 #include "pipeline_fixture.h"
 
 using namespace han;
@@ -50,16 +50,7 @@ class FakeCosigner {
   };
   using Answerer = std::function<Reply(const std::string& target, const json& body)>;
 
-  explicit FakeCosigner(Answerer answer) : answer_(std::move(answer)) {
-    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t len = sizeof addr;
-    if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), len) != 0 || ::listen(fd_, 16) != 0 ||
-        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len) != 0)
-      throw std::runtime_error("fake co-signer: cannot listen");
-    port_ = ntohs(addr.sin_port);
+  explicit FakeCosigner(Answerer answer) : answer_(std::move(answer)), fd_(test::listen_on_loopback(port_)) {
     thread_ = std::thread([this] { serve(); });
   }
   ~FakeCosigner() {
@@ -107,8 +98,8 @@ class FakeCosigner {
   }
 
   Answerer answer_;
-  int fd_ = -1;
   std::uint16_t port_ = 0;
+  int fd_ = -1;
   std::atomic<bool> stop_{false};
   std::atomic<std::size_t> largest_{0};
   std::thread thread_;
