@@ -243,7 +243,22 @@ struct CheckpointProposal {
   std::vector<Bytes32> entries;
 };
 
-std::variant<CheckpointProposal, Answer> read_proposal(const Pipeline::Impl& p, const json& body) {
+// What the entries of a proposal reach: a page ends at or before the checkpoint's treeSize (and holds one
+// entry at least); the rest, in the checkpoint request, ends exactly at it.
+enum class Reach { page, rest };
+
+std::optional<Answer> beyond_reach(const CheckpointProposal& c, Reach reach) {
+  const std::uint64_t end = c.start + c.entries.size();
+  if (reach == Reach::page && (c.entries.empty() || end > c.checkpoint.tree_size))
+    return refuse(400, "invalid_field", "a page holds 1 or more entries and ends at or before treeSize", "entries");
+  if (reach == Reach::rest && end != c.checkpoint.tree_size)
+    return refuse(400, "invalid_field", "start + entries must equal the checkpoint's treeSize", "entries");
+  return std::nullopt;
+}
+
+// Both checkpoint endpoints' first steps: this node a co-signer, the proposal read, its entries within `reach`.
+std::variant<CheckpointProposal, Answer> read_proposal(const Pipeline::Impl& p, const json& body, Reach reach) {
+  if (!p.cosign_log) return refuse(409, "not_cosigner", "this node is not a co-signer", "");
   auto digest = digest_field(body);
   if (!digest) return answer_error(digest.error());
   if (!body.contains("checkpoint") || !body["checkpoint"].is_object())
@@ -257,7 +272,9 @@ std::variant<CheckpointProposal, Answer> read_proposal(const Pipeline::Impl& p, 
   const std::uint64_t limit = p.deps.config.quorum.page_entries;
   auto entries = digests_field(body, "entries", limit);
   if (!entries) return digests_refusal(entries.error(), limit);
-  return CheckpointProposal{*cp, *digest, body["start"].get<std::uint64_t>(), std::move(*entries)};
+  CheckpointProposal c{*cp, *digest, body["start"].get<std::uint64_t>(), std::move(*entries)};
+  if (auto refused = beyond_reach(c, reach)) return *refused;
+  return c;
 }
 
 // Refusals that hold for any proposal of this checkpoint: another one of its size signed before.
@@ -301,13 +318,10 @@ Status prefix_of_checkpoint(const Bytes32& ours, std::uint64_t end, const eip712
 
 Answer Pipeline::cosign_entries(const nlohmann::json& body) const {
   const Impl& p = *impl_;
-  if (!is_cosigner()) return refuse(409, "not_cosigner", "this node is not a co-signer", "");
-  auto read = read_proposal(p, body);
+  auto read = read_proposal(p, body, Reach::page);
   if (auto* a = std::get_if<Answer>(&read)) return *a;
   const CheckpointProposal& c = std::get<CheckpointProposal>(read);
   const std::uint64_t end = c.start + c.entries.size();
-  if (c.entries.empty() || end > c.checkpoint.tree_size)
-    return refuse(400, "invalid_field", "a page holds 1 or more entries and ends at or before treeSize", "entries");
 
   std::lock_guard lock(p.cosign_checkpoint_mu);
   CosignLog& held = *p.cosign_log;
@@ -334,12 +348,9 @@ Answer Pipeline::cosign_entries(const nlohmann::json& body) const {
 
 Answer Pipeline::cosign_checkpoint(const nlohmann::json& body) const {
   const Impl& p = *impl_;
-  if (!is_cosigner()) return refuse(409, "not_cosigner", "this node is not a co-signer", "");
-  auto read = read_proposal(p, body);
+  auto read = read_proposal(p, body, Reach::rest);
   if (auto* a = std::get_if<Answer>(&read)) return *a;
   const CheckpointProposal& c = std::get<CheckpointProposal>(read);
-  if (c.start + c.entries.size() != c.checkpoint.tree_size)
-    return refuse(400, "invalid_field", "start + entries must equal the checkpoint's treeSize", "entries");
 
   std::lock_guard lock(p.cosign_checkpoint_mu);
   CosignLog& held = *p.cosign_log;
