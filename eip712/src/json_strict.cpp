@@ -122,4 +122,12 @@ Result<json> parse_json_strict(std::string_view text, const JsonLimits& limits) 
   return std::move(builder).take();
 }
 
+json parse_peer_json(std::string_view text) {
+  JsonLimits limits;
+  limits.max_bytes = text.size();
+  limits.max_values = text.size();  // a value takes at least a byte: the size is the bound
+  auto j = parse_json_strict(text, limits);
+  return j ? std::move(*j) : json(json::value_t::discarded);
+}
+
 }  // namespace han::eip712

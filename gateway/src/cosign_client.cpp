@@ -1,3 +1,4 @@
+#include "han/eip712/json_strict.h"
 #include "cosign_client.h"
 
 #include <algorithm>
@@ -78,7 +79,7 @@ std::string differences_text(const json& diffs) {
 }
 
 std::string refusal_of(const std::string& url, const chain::HttpResponse& res) {
-  const json body = json::parse(res.body, nullptr, false);
+  const json body = eip712::parse_peer_json(res.body);
   const std::string code = bounded_string_of(body, "error");
   if (code.empty()) return url + ": HTTP " + std::to_string(res.status);
   std::string text = url + ": " + code;
@@ -197,10 +198,10 @@ std::variant<Signature, std::string> CosignClient::ask(const Peer& peer, const s
   auto res = post(peer, path, body, deadline);
   if (!res) return peer.url + ": unreachable (" + res.error().detail + ")";
   if (res->status != 200) {
-    if (refusal_body) *refusal_body = json::parse(res->body, nullptr, false);
+    if (refusal_body) *refusal_body = eip712::parse_peer_json(res->body);
     return refusal_of(peer.url, *res);
   }
-  const json answer = json::parse(res->body, nullptr, false);
+  const json answer = eip712::parse_peer_json(res->body);
   if (!answer.is_object() || !answer.contains("signature") || !answer["signature"].is_string())
     return peer.url + ": answer without a signature";
   auto sig = Signature::from_hex(answer["signature"].get<std::string>());
@@ -283,7 +284,7 @@ std::variant<std::uint64_t, std::string> CosignClient::push_page(const Peer& pee
                      {"entries", std::move(*entries)}, {"consistency", std::move(hashes)}};
   auto res = post(peer, "/v1/cosign/entries", body, at.deadline);
   if (!res) return peer.url + ": unreachable (" + res.error().detail + ")";
-  const json answer = json::parse(res->body, nullptr, false);
+  const json answer = eip712::parse_peer_json(res->body);
   if (res->status != 200) {
     refused = answer;
     return refusal_of(peer.url, *res);

@@ -399,6 +399,22 @@ TEST_F(CosignPaging, MalformedRefusalIsARefusalNotACrash) {
   }
 }
 
+// A co-signer's answer nested 200 000 deep (400 KB) overflowed the leader's stack when it printed the
+// difference (nlohmann dumps and copies recursively): the leader is down for every client. Now the answer
+// does not read, and the refusal says only its status.
+TEST_F(CosignPaging, DeeplyNestedRefusalDoesNotCrashTheLeader) {
+  constexpr std::size_t kDepth = 200000;
+  const std::string deep = std::string(kDepth, '[') + std::string(kDepth, ']');
+  const std::string body =
+      R"({"error":"attestation_differs","differences":[{"field":"band","leader":)" + deep + R"(,"cosigner":1}]})";
+  grow_log(3);
+  FakeCosigner fake([&body](const std::string&, const json&) { return FakeCosigner::Reply{409, body}; });
+  lead(fake.port());
+  const Answer a = leader->pipeline->make_checkpoint();
+  EXPECT_EQ(a.body.value("error", ""), "quorum_not_met") << a.body.dump().substr(0, 300);
+  EXPECT_NE(a.body.value("detail", "").find("HTTP 409"), std::string::npos) << a.body.dump().substr(0, 300);
+}
+
 // A co-signer's refusal is copied into the leader's 503 (and so to its clients and their logs): one of
 // megabytes is cut to 200 bytes a string and 16 differences, never inside a UTF-8 character, with no
 // control character left; before, the whole of it was copied.

@@ -190,6 +190,36 @@ TEST_F(HttpServerTest, BodyAndHeaderLimits) {
   expect_error(c3.raw("NOT HTTP AT ALL\r\n\r\n"), 400, "bad_request", "request");
 }
 
+// A body over the limit, still being sent when the 413 goes out: the client reads the 413. Before, the
+// server closed with the body unread, the kernel reset the connection, and the client got EPIPE or
+// ECONNRESET instead of the answer (node_http_bad_input_e2e failed so under load).
+TEST_F(HttpServerTest, BodyTooLargeAnswerReachesAClientStillSending) {
+  config_.read_timeout_ms = 2000;
+  start();
+  boost::asio::io_context ioc;
+  boost::asio::ip::tcp::socket s(ioc);
+  s.connect(boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), server_->port()));
+  const std::string body(200000, 'x');
+  const std::string head = "POST /v1/devices HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                           "Authorization: Bearer " + std::string(kIngest) + "\r\nContent-Length: " +
+                           std::to_string(body.size()) + "\r\n\r\n";
+  boost::system::error_code ec;
+  boost::asio::write(s, boost::asio::buffer(head + body.substr(0, 8192)), ec);
+  ASSERT_FALSE(ec) << ec.message();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the 413 is sent meanwhile
+  for (std::size_t at = 8192; at < body.size() && !ec; at += 8192)
+    boost::asio::write(s, boost::asio::buffer(body.data() + at, std::min<std::size_t>(8192, body.size() - at)), ec);
+  EXPECT_FALSE(ec) << "the body could not be sent: " << ec.message();
+  s.shutdown(boost::asio::ip::tcp::socket::shutdown_send, ec);
+  std::string got;
+  std::array<char, 4096> buf{};
+  ec = {};
+  while (!ec) got.append(buf.data(), s.read_some(boost::asio::buffer(buf), ec));
+  EXPECT_EQ(ec, boost::asio::error::eof) << ec.message();
+  EXPECT_EQ(got.rfind("HTTP/1.1 413 ", 0), 0u) << got;
+  EXPECT_NE(got.find("body_too_large"), std::string::npos) << got;
+}
+
 TEST_F(HttpServerTest, KeyIsCheckedBeforeTheBodyIsRead) {
   config_.max_body_bytes = 8u << 20;
   start();

@@ -4,6 +4,7 @@
 // against their signed roots. Nothing served is trusted: audit.cpp recomputes every digest and root.
 #include <nlohmann/json.hpp>
 
+#include "han/eip712/json_strict.h"
 #include "audit_input.h"
 #include "han/chain/http_client.h"
 #include "han/eip712/uint256.h"
@@ -22,7 +23,7 @@ Result<json> get_json(const HttpUrl& server, const std::string& path) {
   req.target = (server.target == "/" ? "" : server.target) + path;
   auto res = http_request(server, req);
   if (!res) return res.error();
-  json body = json::parse(res->body, nullptr, false);
+  json body = eip712::parse_peer_json(res->body);
   if (res->status != 200 || body.is_discarded())
     return make_error("gateway_http_status", "GET " + path + " answered HTTP " + std::to_string(res->status), "gateway");
   return body;

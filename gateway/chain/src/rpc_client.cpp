@@ -1,4 +1,5 @@
 // RpcClient::call and the typed eth_ methods over it.
+#include "han/eip712/json_strict.h"
 #include "han/chain/rpc_client.h"
 
 #include "json_codec.h"
@@ -25,7 +26,7 @@ Result<json> RpcClient::call(const std::string& method, const json& params) {
   const json request = {{"jsonrpc", "2.0"}, {"id", id}, {"method", method}, {"params", params}};
   auto body = post(request.dump());
   if (!body) return body.error();
-  const json answer = json::parse(*body, nullptr, false);
+  const json answer = eip712::parse_peer_json(*body);
   if (answer.is_discarded() || !answer.is_object() || answer.value("id", json()) != json(id))
     return make_error("rpc_bad_response", method + ": not a JSON-RPC answer to this request", "rpc");
   if (auto err = answer.find("error"); err != answer.end()) {

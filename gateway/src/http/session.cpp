@@ -79,9 +79,12 @@ class Session : public std::enable_shared_from_this<Session> {
   static std::string route_label(const Route* route) { return route ? route->pattern : "unmatched"; }
   static bool text_route(const Route* route) { return route && route->text; }
 
-  // The request could not be read whole: answer, then close (the rest of its bytes are not HTTP).
+  // The request could not be read whole (a body over the limit, headers too large, not HTTP): answer, then
+  // linger, as after a refusal sent before the body. A close with the client's bytes still unread resets
+  // the connection, and a client still sending its body lost the 413 to EPIPE/ECONNRESET.
   void refuse(Answer a) {
     keep_alive_ = false;
+    body_unread_ = true;
     ++ctx_.pending;
     write(std::move(a), "unparsed", "-");
   }

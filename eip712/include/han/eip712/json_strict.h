@@ -27,4 +27,10 @@ struct JsonLimits {
 /// Parses `text` under `limits`; see the file comment for the errors.
 Result<nlohmann::json> parse_json_strict(std::string_view text, const JsonLimits& limits = {});
 
+/// Another program's answer (a co-signer's, an RPC node's, a gateway's) read strictly at any size (its
+/// reader bounds that), nesting ≤ 64: a discarded value when it does not read, the shape of nlohmann's
+/// `parse(text, nullptr, false)`. Why: nlohmann copies, compares and dumps recursively, so an answer nested
+/// 100 000 deep (200 KB) overflows the stack of whoever copies or prints it.
+nlohmann::json parse_peer_json(std::string_view text);
+
 }  // namespace han::eip712
