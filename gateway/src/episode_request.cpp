@@ -3,13 +3,13 @@
 #include <cmath>
 #include <set>
 
+#include "han/gateway/request_fields.h"
+
 namespace han::gateway {
 
 namespace {
 
 using nlohmann::json;
-
-constexpr std::size_t kMaxTextBytes = 256;
 
 Error missing(const std::string& field) { return make_error("missing_field", field + " is required", field); }
 Error invalid(const std::string& field, const std::string& why) {
@@ -22,22 +22,6 @@ const std::set<std::string>& known_keys() {
       "episodeHash", "submissionSignature", "scores", "diversity", "embedding", "physics", "source",
       "embodiment", "scene", "taskDescription"};
   return kKeys;
-}
-
-Result<std::string> text(const json& body, const std::string& key, bool required) {
-  auto it = body.find(key);
-  if (it == body.end() || it->is_null()) {
-    if (required) return missing(key);
-    return std::string();
-  }
-  if (!it->is_string()) return invalid(key, "must be a string");
-  const auto& s = it->get_ref<const std::string&>();
-  if (s.size() > kMaxTextBytes) return invalid(key, "is longer than " + std::to_string(kMaxTextBytes) + " bytes");
-  for (unsigned char ch : s) {
-    if (ch < 0x20 || ch == 0x7f) return invalid(key, "contains a control character");
-  }
-  if (required && s.empty()) return invalid(key, "must not be empty");
-  return s;
 }
 
 Result<double> unit_number(const json& v, const std::string& field) {
@@ -135,23 +119,23 @@ Status take(Result<T> r, T& out) {
 }
 
 Status identity(const json& body, const RequestLimits& l, EpisodeRequest& r) {
-  if (auto s = take(text(body, "robot", true), r.robot); !s) return s;
+  if (auto s = take(text_field(body, "robot", true), r.robot); !s) return s;
   if (r.robot != l.config->robot) return make_error("unknown_robot", "this gateway validates " + l.config->robot, "robot");
-  if (auto s = take(text(body, "task", true), r.task); !s) return s;
+  if (auto s = take(text_field(body, "task", true), r.task); !s) return s;
   std::string contributor;
-  if (auto s = take(text(body, "contributor", true), contributor); !s) return s;
+  if (auto s = take(text_field(body, "contributor", true), contributor); !s) return s;
   auto addr = Address::parse(contributor);
   if (!addr) return invalid("contributor", "is not an address: " + addr.error().detail);
   if (addr->is_zero()) return invalid("contributor", "must not be the zero address");
   r.contributor = *addr;
   if (auto s = take(captured_at(body), r.captured_at); !s) return s;
   std::string sig;
-  if (auto s = take(text(body, "submissionSignature", true), sig); !s) return s;
+  if (auto s = take(text_field(body, "submissionSignature", true), sig); !s) return s;
   auto parsed = Signature::from_hex(sig);
   if (!parsed) return invalid("submissionSignature", "must be 0x + 65 bytes of hex");
   r.submission_signature = *parsed;
   std::string hash;
-  if (auto s = take(text(body, "episodeHash", false), hash); !s) return s;
+  if (auto s = take(text_field(body, "episodeHash", false), hash); !s) return s;
   if (!hash.empty()) {
     auto h = Bytes32::from_hex(hash);
     if (!h) return invalid("episodeHash", "must be 0x + 32 bytes of hex");
@@ -164,7 +148,7 @@ Status metadata(const json& body, EpisodeRequest& r) {
   const std::pair<const char*, std::string*> fields[] = {
       {"source", &r.source}, {"embodiment", &r.embodiment}, {"scene", &r.scene}, {"taskDescription", &r.task_description}};
   for (const auto& [key, out] : fields) {
-    if (auto s = take(text(body, key, false), *out); !s) return s;
+    if (auto s = take(text_field(body, key, false), *out); !s) return s;
   }
   auto physics = body.find("physics");
   if (physics != body.end() && !physics->is_null()) {
@@ -178,9 +162,7 @@ Status metadata(const json& body, EpisodeRequest& r) {
 
 Result<EpisodeRequest> parse_episode_request(const json& body, const RequestLimits& l) {
   if (!body.is_object()) return invalid("", "the request body must be a JSON object");
-  for (const auto& [key, v] : body.items()) {
-    if (!known_keys().count(key)) return make_error("unknown_field", key + " is not a request field", key);
-  }
+  if (auto s = only_known_fields(body, known_keys()); !s) return s.error();
   EpisodeRequest r;
   if (auto s = identity(body, l, r); !s) return s.error();
   if (auto s = take(scores(body, l.config->quality), r.scores); !s) return s.error();
