@@ -56,7 +56,11 @@ Status check_limits(const GatewayConfig& c) {
   if (s.max_body_bytes < 1024) return invalid_config("server.max_body_bytes", "must be ≥ 1024");
   if (s.max_header_bytes < 1024) return invalid_config("server.max_header_bytes", "must be ≥ 1024");
   if (s.read_timeout_ms < 1) return invalid_config("server.read_timeout_ms", "must be ≥ 1");
+  // Both may exceed their companions (a config that lowered read_timeout_ms or max_connections still
+  // loads): the session applies min(header_timeout_ms, read_timeout_ms), the acceptor both caps.
+  if (s.header_timeout_ms < 1) return invalid_config("server.header_timeout_ms", "must be ≥ 1");
   if (s.max_connections < 1) return invalid_config("server.max_connections", "must be ≥ 1");
+  if (s.max_connections_per_ip < 1) return invalid_config("server.max_connections_per_ip", "must be ≥ 1");
   if (s.queue_capacity < 1) return invalid_config("server.queue_capacity", "must be ≥ 1");
   if (s.queue_per_key < 1) return invalid_config("server.queue_per_key", "must be ≥ 1");
   if (!(s.rate_per_s > 0)) return invalid_config("server.rate_per_s", "must be positive");

@@ -44,6 +44,7 @@ int highest_open_fd() {
   deps.config.io_threads = 1;
   deps.config.validator_workers = 1;
   deps.config.read_timeout_ms = 120000;  // accepted connections hold their descriptor
+  deps.config.header_timeout_ms = 120000;
   deps.registry = reg.get();
   deps.oracle_address = "0x0000000000000000000000000000000000000001";
   auto server = Server::start(std::move(deps)).value();

@@ -127,6 +127,24 @@ TEST(GatewayConfig, EnvironmentOverrides) {
   EXPECT_EQ(refused(text, {{"HAN_LEDGER_BASE_CAPACITY", "-3"}}), "ledger.base_capacity");
 }
 
+// The per-address connection cap and the header deadline: defaults a client never meets, overridable
+// (the tests' many loopback connections), refused at load when 0.
+TEST(GatewayConfig, ConnectionCapPerAddressAndHeaderDeadline) {
+  const std::string text = "[server]\nlisten = \"127.0.0.1:1\"\n";
+  auto shipped = load_gateway_config(default_gateway_config_path());
+  ASSERT_TRUE(shipped.ok()) << shipped.error().detail;
+  EXPECT_EQ(shipped->server.max_connections_per_ip, 32u);
+  EXPECT_EQ(shipped->server.header_timeout_ms, 5000u);
+  EXPECT_LT(shipped->server.header_timeout_ms, shipped->server.read_timeout_ms);
+  auto c = parse_gateway_config(text, {{"HAN_SERVER_MAX_CONNECTIONS_PER_IP", "500"}, {"HAN_SERVER_HEADER_TIMEOUT_MS", "250"}},
+                                "test.toml");
+  ASSERT_TRUE(c.ok()) << c.error().detail;
+  EXPECT_EQ(c->server.max_connections_per_ip, 500u);
+  EXPECT_EQ(c->server.header_timeout_ms, 250u);
+  EXPECT_EQ(refused(text, {{"HAN_SERVER_MAX_CONNECTIONS_PER_IP", "0"}}), "server.max_connections_per_ip");
+  EXPECT_EQ(refused("[server]\nheader_timeout_ms = 0\n"), "server.header_timeout_ms");
+}
+
 // The ledger config is pinned on first open: a gateway reopened with another price or TGE refuses.
 TEST(GatewayConfig, LedgerConfigIsPinnedInTheDatabase) {
   TempDir dir;

@@ -47,21 +47,28 @@ struct Server::Impl {
         ioc(static_cast<int>(std::max(1u, core.deps.config.io_threads))),
         accept_strand(net::make_strand(ioc)),
         acceptor(accept_strand),
-        session_ctx{core.dispatcher, core.metrics, core.deps.config, core.draining, pending, connections} {}
+        session_ctx{core.dispatcher, core.metrics, core.deps.config, core.draining, pending, connections, addresses} {}
 
   // One accept at a time, on the acceptor's strand of this io_context (the handlers never run at once).
   void accept() {
     acceptor.async_accept(net::make_strand(ioc), [this](boost::system::error_code ec, tcp::socket socket) {
       if (ec == net::error::operation_aborted || !acceptor.is_open()) return;
       if (ec) return accept_failed(ec);
-      if (connections >= static_cast<long>(core.deps.config.max_connections)) {
-        refuse_connection(std::move(socket));
+      const auto& cfg = core.deps.config;
+      boost::system::error_code peer_ec;
+      const auto peer = socket.remote_endpoint(peer_ec);  // fails only when the client is already gone
+      if (connections >= static_cast<long>(cfg.max_connections)) {
+        refuse_connection(std::move(socket), kAllTaken, "too_many_connections",
+                          {{"max_connections", cfg.max_connections}});
+      } else if (!peer_ec && !addresses.try_add(peer.address(), cfg.max_connections_per_ip)) {
+        refuse_connection(std::move(socket), kAddressFull, "too_many_connections_per_ip",
+                          {{"max_connections_per_ip", cfg.max_connections_per_ip}, {"remote", peer.address().to_string()}});
       } else {
         if (refused_in_burst > 0) {
           log_json(spdlog::level::info, "connection_limit_cleared", {{"refused", refused_in_burst}});
           refused_in_burst = 0;
         }
-        start_session(std::move(socket), session_ctx);
+        start_session(std::move(socket), session_ctx, peer_ec ? std::nullopt : std::optional(peer.address()));
       }
       accept();
     });
@@ -83,26 +90,39 @@ struct Server::Impl {
     });
   }
 
-  // Beyond max_connections: 503 at once, without reading the request, then close. Logged once a burst.
-  void refuse_connection(tcp::socket socket) {
-    core.metrics.refusal("too_many_connections");
+  // A whole HTTP answer to a connection refused before a byte is read: `status` with {error, detail}.
+  static std::string refusal_bytes(const char* status, const char* error, const char* detail) {
+    const std::string body = std::string(R"({"error":")") + error + R"(","detail":")" + detail + R"(","field":""})";
+    return std::string("HTTP/1.1 ") + status + "\r\nServer: han-gateway\r\nContent-Type: application/json\r\n"
+           "Retry-After: 1\r\nConnection: close\r\nContent-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+  }
+  // Beyond max_connections: 503; beyond max_connections_per_ip for the client's address: 429 (one address
+  // cannot take every slot). At once, without reading the request, then close. Logged once a burst.
+  inline static const std::string kAllTaken = refusal_bytes(
+      "503 Service Unavailable", "too_many_connections", "the gateway has the most connections it may hold open");
+  inline static const std::string kAddressFull = refusal_bytes(
+      "429 Too Many Requests", "too_many_connections_per_ip",
+      "this client address has the most connections the gateway holds open for one address");
+
+  void refuse_connection(tcp::socket socket, const std::string& answer, const char* reason, nlohmann::json log) {
+    core.metrics.refusal(reason);
     if (refused_in_burst++ == 0) {
-      log_json(spdlog::level::warn, "connection_limit", {{"max_connections", core.deps.config.max_connections}});
+      log["reason"] = reason;
+      log_json(spdlog::level::warn, "connection_limit", std::move(log));
     }
-    static const std::string kBody =
-        R"({"error":"too_many_connections","detail":"the gateway has the most connections it may hold open","field":""})";
-    static const std::string kAnswer = "HTTP/1.1 503 Service Unavailable\r\nServer: han-gateway\r\n"
-                                       "Content-Type: application/json\r\nRetry-After: 1\r\nConnection: close\r\n"
-                                       "Content-Length: " + std::to_string(kBody.size()) + "\r\n\r\n" + kBody;
     boost::system::error_code ec;
     socket.non_blocking(true, ec);
-    if (!ec) socket.write_some(net::buffer(kAnswer), ec);  // a fresh socket's send buffer holds it
+    if (!ec) socket.write_some(net::buffer(answer), ec);  // a fresh socket's send buffer holds it
     socket.shutdown(tcp::socket::shutdown_both, ec);
     socket.close(ec);
   }
 
   static constexpr std::chrono::milliseconds kAcceptRetry{50};
 
+  // Before the io_context: sessions still queued in it when it is destroyed release their counts here.
+  std::atomic<long> pending{0};
+  std::atomic<long> connections{0};
+  AddressCounts addresses;
   Core core;
   net::io_context ioc;
   // Sessions waiting on a worker have no I/O pending; without this the I/O threads would return early.
@@ -111,8 +131,6 @@ struct Server::Impl {
   net::strand<net::io_context::executor_type> accept_strand;
   tcp::acceptor acceptor;
   net::steady_timer retry{accept_strand};  ///< re-arms the accept after a failure
-  std::atomic<long> pending{0};
-  std::atomic<long> connections{0};
   std::uint64_t refused_in_burst = 0;  ///< connections refused since the last one admitted
   std::uint64_t accept_failures = 0;   ///< since the last accept_failed line
   std::chrono::steady_clock::time_point last_accept_log{};

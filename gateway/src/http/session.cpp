@@ -23,26 +23,31 @@ namespace net = boost::asio;
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(net::ip::tcp::socket socket, SessionContext& ctx) : stream_(std::move(socket)), ctx_(ctx) {
+  Session(net::ip::tcp::socket socket, SessionContext& ctx, std::optional<net::ip::address> counted)
+      : stream_(std::move(socket)), ctx_(ctx), counted_(std::move(counted)) {
     ++ctx_.connections;
     beast::error_code ec;
     const auto ep = stream_.socket().remote_endpoint(ec);
     if (!ec) remote_ = ep.address().to_string();
   }
-  ~Session() { --ctx_.connections; }
+  ~Session() {
+    if (counted_) ctx_.addresses.remove(*counted_);
+    --ctx_.connections;
+  }
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
   void start() { net::dispatch(stream_.get_executor(), beast::bind_front_handler(&Session::read, shared_from_this())); }
 
  private:
-  // The header first (one deadline for header and body together): the route, the key and its rate limit
-  // are checked before a byte of the body is read, so an unauthenticated or over-limit client cannot make
-  // the server read or hold 8 MiB.
+  // The header first: the route, the key and its rate limit are checked before a byte of the body is read,
+  // so an unauthenticated or over-limit client cannot make the server read or hold 8 MiB. The header has
+  // its own, shorter deadline, from the connection (or the last answer) on: a connection that sends
+  // nothing holds its slot for header_timeout_ms, not read_timeout_ms. The body gets read_timeout_ms.
   void read() {
     parser_.emplace();
     apply_limits(*parser_, ctx_.config);
-    stream_.expires_after(std::chrono::milliseconds(ctx_.config.read_timeout_ms));
+    stream_.expires_after(std::chrono::milliseconds(header_timeout_ms()));
     bhttp::async_read_header(stream_, buffer_, *parser_, beast::bind_front_handler(&Session::on_header, shared_from_this()));
   }
 
@@ -67,6 +72,7 @@ class Session : public std::enable_shared_from_this<Session> {
     }
     route_ = admitted.route;
     if (parser_->is_done()) return handle();
+    stream_.expires_after(std::chrono::milliseconds(ctx_.config.read_timeout_ms));
     bhttp::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&Session::on_body, shared_from_this()));
   }
 
@@ -75,6 +81,8 @@ class Session : public std::enable_shared_from_this<Session> {
     if (ec) return refuse(read_refusal(ec, ctx_.config));
     handle();
   }
+
+  unsigned header_timeout_ms() const { return std::min(ctx_.config.header_timeout_ms, ctx_.config.read_timeout_ms); }
 
   static std::string route_label(const Route* route) { return route ? route->pattern : "unmatched"; }
   static bool text_route(const Route* route) { return route && route->text; }
@@ -129,7 +137,7 @@ class Session : public std::enable_shared_from_this<Session> {
     if (ctx_.draining) keep_alive_ = false;
     res_.keep_alive(keep_alive_);
     // Says when an idle connection will be dropped, so that clients do not reuse it just as it closes.
-    if (keep_alive_) res_.set(bhttp::field::keep_alive, "timeout=" + std::to_string(std::max(1u, ctx_.config.read_timeout_ms / 1000)));
+    if (keep_alive_) res_.set(bhttp::field::keep_alive, "timeout=" + std::to_string(std::max(1u, header_timeout_ms() / 1000)));
     res_.prepare_payload();
     // HEAD: the header of the GET answer, its Content-Length included, and no body (RFC 9110 §9.3.2).
     if (method == "HEAD") res_.body().clear();
@@ -175,6 +183,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::array<char, 4096> discard_{};
   bhttp::response<bhttp::string_body> res_;
   SessionContext& ctx_;
+  std::optional<net::ip::address> counted_;  ///< this session's place in ctx_.addresses
   std::string remote_;
   unsigned version_ = 11;
   bool keep_alive_ = false;
@@ -183,8 +192,8 @@ class Session : public std::enable_shared_from_this<Session> {
 
 }  // namespace
 
-void start_session(net::ip::tcp::socket socket, SessionContext& ctx) {
-  std::make_shared<Session>(std::move(socket), ctx)->start();
+void start_session(net::ip::tcp::socket socket, SessionContext& ctx, std::optional<net::ip::address> counted) {
+  std::make_shared<Session>(std::move(socket), ctx, std::move(counted))->start();
 }
 
 }  // namespace han::gateway::http

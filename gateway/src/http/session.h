@@ -4,7 +4,10 @@
 #pragma once
 
 #include <atomic>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
 
 #include <boost/asio/ip/tcp.hpp>
 
@@ -13,6 +16,28 @@
 
 namespace han::gateway::http {
 
+/// Open connections per client address: the acceptor admits (below the per-address cap), the session's
+/// end releases. Any thread.
+class AddressCounts {
+ public:
+  bool try_add(const boost::asio::ip::address& a, unsigned limit) {
+    std::lock_guard l(mu_);
+    unsigned& n = counts_[a];
+    if (n >= limit) return false;
+    ++n;
+    return true;
+  }
+  void remove(const boost::asio::ip::address& a) {
+    std::lock_guard l(mu_);
+    const auto it = counts_.find(a);
+    if (it != counts_.end() && --it->second == 0) counts_.erase(it);
+  }
+
+ private:
+  std::mutex mu_;
+  std::map<boost::asio::ip::address, unsigned> counts_;  ///< only addresses with a connection open
+};
+
 struct SessionContext {
   Dispatcher& dispatcher;
   Metrics& metrics;
@@ -20,9 +45,12 @@ struct SessionContext {
   const std::atomic<bool>& draining;
   std::atomic<long>& pending;  ///< requests dispatched whose answer is not yet written
   std::atomic<long>& connections;  ///< sessions alive (the acceptor refuses beyond config.max_connections)
+  AddressCounts& addresses;        ///< sessions alive per client address (config.max_connections_per_ip)
 };
 
-/// Starts serving `socket` (which must be bound to a strand); the session keeps itself alive.
-void start_session(boost::asio::ip::tcp::socket socket, SessionContext& ctx);
+/// Starts serving `socket` (which must be bound to a strand); the session keeps itself alive. `counted`:
+/// the address the acceptor counted in ctx.addresses for it, released when the session ends.
+void start_session(boost::asio::ip::tcp::socket socket, SessionContext& ctx,
+                   std::optional<boost::asio::ip::address> counted);
 
 }  // namespace han::gateway::http

@@ -21,8 +21,10 @@ struct ServerConfig {
   unsigned validator_workers = 0;             ///< 0 = one per core
   std::size_t max_body_bytes = 8u << 20;      ///< 413 above
   std::size_t max_header_bytes = 16u << 10;
-  unsigned read_timeout_ms = 15000;           ///< a slow client is dropped
+  unsigned read_timeout_ms = 15000;           ///< a slow client is dropped (the body; writing an answer)
+  unsigned header_timeout_ms = 5000;          ///< from the connection or the last answer to a whole header
   unsigned max_connections = 256;             ///< open connections; more are answered 503 and closed
+  unsigned max_connections_per_ip = 32;       ///< open connections of one client address; more: 429, closed
   unsigned queue_capacity = 32;               ///< validation jobs waiting, all keys together (503 above)
   unsigned queue_per_key = 4;                 ///< jobs waiting or running per API key (429 above)
   double rate_per_s = 50;                     ///< token bucket per API key
