@@ -17,7 +17,7 @@ servers:
   - url: http://127.0.0.1:8740
 components:
   securitySchemes:
-    apiKey: {type: http, scheme: bearer, description: "roles: ingest, indexer, auditor, admin"}
+    apiKey: {type: http, scheme: bearer, description: "roles: ingest, indexer, auditor, admin; the scheme in any case (bearer, BEARER)"}
   headers:
     RetryAfter: {description: seconds to wait, schema: {type: integer}}
   schemas:
@@ -25,7 +25,7 @@ components:
       type: object
       required: [error, detail, field]
       properties:
-        error: {type: string, description: "stable code, e.g. missing_field, invalid_field, unauthorized, forbidden, rate_limited, queue_full, client_queue_full, shutting_down, too_many_connections, body_too_large, headers_too_large, not_found, method_not_allowed, claims_disabled, device_not_bound, invalid_submission_signature, episode_hash_mismatch"}
+        error: {type: string, description: "stable code, e.g. missing_field, invalid_field, unauthorized, forbidden, rate_limited, queue_full, client_queue_full, shutting_down, too_many_connections, too_many_connections_per_ip, unknown_field, body_too_large, headers_too_large, not_found, method_not_allowed, claims_disabled, device_not_bound, invalid_submission_signature, episode_hash_mismatch"}
         detail: {type: string}
         field: {type: string, description: "the offending input path (e.g. motionCsv.frames[3].joints[2], Authorization, index); empty when none"}
     Address: {type: string, pattern: "^0x[0-9a-fA-F]{40}$"}
@@ -122,8 +122,9 @@ components:
     VeCreate:
       type: object
       required: [eventId, owner, amount, unlockTime, at]
+      additionalProperties: false
       properties:
-        eventId: {type: string, description: "the chain event's id (txhash:logIndex)"}
+        eventId: {type: string, minLength: 1, maxLength: 256, description: "the chain event's id (txhash:logIndex); at most 256 bytes, no control characters"}
         owner: {$ref: "#/components/schemas/Address"}
         amount: {$ref: "#/components/schemas/Wei"}
         unlockTime: {type: integer, description: rounded down to a week}
@@ -159,7 +160,7 @@ components:
       description: "an error {error, detail, field}"
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Overload:
-      description: "429 (this key's rate, checked before the body is read, or its queue share) / 503 (queue full, shutting down)"
+      description: "429 (this key's rate, checked before the body is read, or its queue share) / 503 (queue full, shutting down); on any path, before a byte is read: 503 too_many_connections, 429 too_many_connections_per_ip"
       headers: {Retry-After: {$ref: "#/components/headers/RetryAfter"}}
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
 paths:
@@ -189,8 +190,15 @@ paths:
     post:
       summary: Dry run of the gate (no attestation, nothing recorded)
       security: [{apiKey: []}]
-      description: "role ingest or auditor; body: `motion` or `motionCsv` + `fps` (other episode fields are optional)"
-      requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
+      description: "role ingest or auditor; body: `motion` or `motionCsv` + `fps`, and `robot` (optional, checked); any other key, another episode field included, is 400 unknown_field (the dry run reads nothing else)"
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              properties: {robot: {type: string}, motion: {type: object}, motionCsv: {type: string}, fps: {type: number}}
       responses:
         "200": {description: the gate's numbers and band, content: {application/json: {schema: {type: object}}}}
         "400": {$ref: "#/components/responses/Error"}
@@ -267,6 +275,7 @@ paths:
             schema:
               type: object
               required: [typedData, signature]
+              additionalProperties: false
               properties:
                 typedData: {$ref: "#/components/schemas/TypedData"}
                 signature: {$ref: "#/components/schemas/Signature"}
@@ -287,19 +296,19 @@ paths:
         "409": {$ref: "#/components/responses/Error"}
   /v1/vehan/locks/increase:
     post:
-      summary: Mirror increase_amount (body eventId, owner, amount, at)
+      summary: Mirror increase_amount (body eventId, owner, amount, at; no other key)
       security: [{apiKey: []}]
       requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
       responses: *veResponses
   /v1/vehan/locks/extend:
     post:
-      summary: Mirror increase_unlock_time (body eventId, owner, unlockTime, at)
+      summary: Mirror increase_unlock_time (body eventId, owner, unlockTime, at; no other key)
       security: [{apiKey: []}]
       requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
       responses: *veResponses
   /v1/vehan/locks/withdraw:
     post:
-      summary: Mirror withdraw (body eventId, owner, at)
+      summary: Mirror withdraw (body eventId, owner, at; no other key)
       security: [{apiKey: []}]
       requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
       responses: *veResponses
@@ -324,8 +333,9 @@ paths:
             schema:
               type: object
               required: [eventId, buyer, hanAmount, at]
+              additionalProperties: false
               properties:
-                eventId: {type: string}
+                eventId: {type: string, minLength: 1, maxLength: 256}
                 buyer: {$ref: "#/components/schemas/Address"}
                 hanAmount: {$ref: "#/components/schemas/Wei"}
                 at: {type: integer}

@@ -2,11 +2,13 @@
 // then reserve → sign → accept (capacity, attestation, log, eligibility) and answer.
 #include <cmath>
 #include <limits>
+#include <set>
 #include <type_traits>
 
 #include "episode_request.h"
 #include "han/eip712/oracle_types.h"
 #include "han/gateway/log_json.h"
+#include "han/gateway/request_fields.h"
 #include "cosign_client.h"
 #include "pipeline_impl.h"
 #include "pipeline_steps.h"
@@ -373,8 +375,14 @@ Answer Pipeline::submit_episode(const nlohmann::json& request) const {
   return answer_stored(*impl_, out->stored, out->duplicate ? 200 : 201);
 }
 
+// A dry run reads the motion (and checks the robot) only: any other field, an episode field included, is
+// refused rather than ignored, so that a 200 never says a field was checked when it was not.
 Answer Pipeline::validate_episode(const nlohmann::json& request) const {
   using submit_steps::request_limits;
+  static const std::set<std::string> kFields = {"robot", "motion", "motionCsv", "fps"};
+  if (request.is_object()) {
+    if (auto s = only_known_fields(request, kFields); !s) return answer_error(s.error());
+  }
   auto robot = request.find("robot");
   if (robot != request.end() && (!robot->is_string() || *robot != impl_->deps.config.robot)) {
     return error_answer(400, "unknown_robot", "this gateway validates " + impl_->deps.config.robot, "robot");

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <condition_variable>
+#include <deque>
 #include <filesystem>
 #include <future>
 #include <mutex>
@@ -73,6 +74,7 @@ class HttpServerTest : public ::testing::Test {
     ASSERT_TRUE(reg_->add_api_key("auditor", registry::Role::auditor, kAuditor, kNow).ok());
     config_.listen = "127.0.0.1:0";
     config_.read_timeout_ms = 400;
+    config_.header_timeout_ms = 400;
     config_.max_body_bytes = 4096;
     config_.max_header_bytes = 2048;
     config_.validator_workers = 1;
@@ -95,6 +97,15 @@ class HttpServerTest : public ::testing::Test {
     server_ = Server::start(std::move(deps)).value();
   }
   HttpClient client() { return HttpClient("127.0.0.1", server_->port()); }
+  // GET /healthz on a new connection, again every 10 ms until 200 or 5 s: the status last answered.
+  int healthz_within_5s() {
+    int status = 0;
+    for (int i = 0; i < 500 && status != 200; ++i) {
+      status = client().get("/healthz").status;
+      if (status != 200) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return status;
+  }
 
   // A backend whose submissions wait on the latch, then answer 201 with the body's "n".
   EpisodeBackend held_backend() {
@@ -117,11 +128,22 @@ class HttpServerTest : public ::testing::Test {
 
   // Every byte the server sends for `bytes` until it closes: a raw read, so a body that should be absent
   // cannot hide behind a parser that knows a HEAD answer has none.
-  std::string wire(const std::string& bytes) {
+  // `from`: the client's source address (any 127.x.y.z is this host's loopback); `pause_after`: bytes of
+  // `bytes` sent first, then a pause of `pause`, then the rest.
+  std::string wire(const std::string& bytes, const char* from = nullptr, std::size_t pause_after = 0,
+                   std::chrono::milliseconds pause = {}) {
     boost::asio::io_context ioc;
     boost::beast::tcp_stream s(ioc);
-    s.connect(boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), server_->port()));
-    boost::asio::write(s.socket(), boost::asio::buffer(bytes));
+    if (from) {
+      s.socket().open(boost::asio::ip::tcp::v4());
+      s.socket().bind(boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address(from), 0));
+    }
+    s.socket().connect(boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), server_->port()));
+    if (pause_after > 0) {
+      boost::asio::write(s.socket(), boost::asio::buffer(bytes.data(), pause_after));
+      std::this_thread::sleep_for(pause);
+    }
+    boost::asio::write(s.socket(), boost::asio::buffer(bytes.data() + pause_after, bytes.size() - pause_after));
     std::string got;
     std::array<char, 4096> buf{};
     boost::beast::error_code ec;
@@ -232,12 +254,130 @@ TEST_F(HttpServerTest, ConnectionsBeyondTheCapAreRefused) {
             std::string::npos);
   // One closed: a new connection is served once the server has seen it close.
   a.close();
-  int status = 0;
-  for (int i = 0; i < 500 && status != 200; ++i) {
-    status = client().get("/healthz").status;
-    if (status != 200) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(healthz_within_5s(), 200);
+}
+
+TEST_F(HttpServerTest, OneAddressCannotTakeEveryConnection) {
+  config_.max_connections = 8;
+  config_.max_connections_per_ip = 3;
+  start();
+  std::deque<HttpClient> held;
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(held.emplace_back("127.0.0.1", server_->port()).get("/healthz").status, 200);
+  // A fourth from the same address is answered 429 at once (nothing read), though the server has room.
+  const HttpReply over = client().raw("");
+  expect_error(over, 429, "too_many_connections_per_ip", "");
+  EXPECT_EQ(over.headers.at("Retry-After"), "1");
+  EXPECT_FALSE(over.keep_alive);
+  // Another client address is served meanwhile, and so are the held connections.
+  EXPECT_EQ(wire("GET /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n", "127.0.0.2").substr(0, 12), "HTTP/1.1 200");
+  EXPECT_NE(held[0].get("/metrics").body.find("han_overload_refusals_total{reason=\"too_many_connections_per_ip\"} 1"),
+            std::string::npos);
+  // One closed: the address gets a connection again once the server has seen it close.
+  held.pop_back();
+  EXPECT_EQ(healthz_within_5s(), 200);
+}
+
+TEST_F(HttpServerTest, TheHeaderHasAShorterDeadlineThanTheBody) {
+  config_.read_timeout_ms = 4000;
+  config_.header_timeout_ms = 300;
+  start();
+  // A connection that sends nothing is closed, unanswered, at the header deadline (not the read deadline).
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(wire(""), "");
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(2000));
+  // So is one that sends half a header.
+  const auto t1 = std::chrono::steady_clock::now();
+  EXPECT_EQ(wire("GET /healthz HTTP/1.1\r\nHost: x\r\n"), "");
+  EXPECT_LT(std::chrono::steady_clock::now() - t1, std::chrono::milliseconds(2000));
+  // A body arriving after the header deadline, within the read deadline, is read and answered.
+  const std::string head = "POST /v1/claims HTTP/1.1\r\nHost: x\r\nConnection: close\r\nContent-Length: 2\r\n\r\n";
+  const std::string got = wire(head + "{}", nullptr, head.size(), std::chrono::milliseconds(700));
+  EXPECT_EQ(got.substr(0, 12), "HTTP/1.1 403") << got;
+  EXPECT_NE(got.find("claims_disabled"), std::string::npos) << got;
+}
+
+TEST_F(HttpServerTest, BearerSchemeIsCaseInsensitive) {
+  start();
+  const std::string at = "/v1/vehan/0x00000000000000000000000000000000000000b1";
+  for (const std::string& scheme : std::initializer_list<std::string>{"Bearer ", "bearer ", "BEARER ", "bEaReR  "}) {
+    EXPECT_EQ(client().get(at, {{"Authorization", scheme + kAuditor}}).status, 200) << scheme;
   }
-  EXPECT_EQ(status, 200);
+  for (const std::string& bad : std::initializer_list<std::string>{std::string("Bearer") + kAuditor, std::string("Basic ") + kAuditor,
+                                std::string("Bearer "), std::string("bearer wrong-key-0123456789abcdef"),
+                                std::string("Bearer\t") + kAuditor}) {
+    expect_error(client().get(at, {{"Authorization", bad}}), 401, "unauthorized", "Authorization");
+  }
+}
+
+TEST_F(HttpServerTest, PostBodiesRefuseUnknownFields) {
+  start();
+  auto c = client();
+  const std::string owner = "0x00000000000000000000000000000000000000b1";
+  auto with = [](json j, const std::string& key, json v) {
+    j[key] = std::move(v);
+    return j;
+  };
+  const json lock = {{"eventId", "l1"}, {"owner", owner}, {"amount", "1000"}, {"unlockTime", kNow + 86400 * 30}, {"at", kNow}};
+  expect_error(c.post("/v1/vehan/locks", with(lock, "bogus", 1).dump(), kIndexer), 400, "unknown_field", "bogus");
+  expect_error(c.post("/v1/vehan/locks", with(lock, "unlocktime", 1).dump(), kIndexer), 400, "unknown_field", "unlocktime");
+  ASSERT_EQ(c.post("/v1/vehan/locks", lock.dump(), kIndexer).status, 200);
+  // Each operation takes its own fields: another operation's is unknown to it.
+  const json base = {{"eventId", "l2"}, {"owner", owner}, {"at", kNow + 1}};
+  expect_error(c.post("/v1/vehan/locks/increase", with(with(base, "amount", "1"), "unlockTime", kNow + 90 * 86400).dump(), kIndexer),
+               400, "unknown_field", "unlockTime");
+  expect_error(c.post("/v1/vehan/locks/extend", with(with(base, "unlockTime", kNow + 90 * 86400), "amount", "1").dump(), kIndexer),
+               400, "unknown_field", "amount");
+  expect_error(c.post("/v1/vehan/locks/withdraw", with(base, "amount", "1").dump(), kIndexer), 400, "unknown_field", "amount");
+  const json purchase = {{"eventId", "p1"}, {"buyer", owner}, {"hanAmount", "1000000000000000000"}, {"at", kNow}};
+  expect_error(c.post("/v1/credits/purchases", with(purchase, "note", "x").dump(), kIndexer), 400, "unknown_field", "note");
+  expect_error(c.post("/v1/devices", json{{"typedData", json::object()}, {"signature", "0x"}, {"extra", 1}}.dump(), kIngest),
+               400, "unknown_field", "extra");
+  EXPECT_EQ(to_decimal(reg_->ve_lock(Address::parse(owner).value()).value().amount), "1000");  // nothing refused applied
+}
+
+TEST_F(HttpServerTest, LedgerEventIdsAreBoundedLikeEpisodeText) {
+  config_.max_body_bytes = 1u << 20;
+  start();
+  auto c = client();
+  const std::string owner = "0x00000000000000000000000000000000000000b1";
+  auto lock = [&](const std::string& id) {
+    return json{{"eventId", id}, {"owner", owner}, {"amount", "1000"}, {"unlockTime", kNow + 86400 * 30}, {"at", kNow}}.dump();
+  };
+  auto purchase = [&](const std::string& id) {
+    return json{{"eventId", id}, {"buyer", owner}, {"hanAmount", "1000000000000000000"}, {"at", kNow}}.dump();
+  };
+  expect_error(c.post("/v1/vehan/locks", lock(std::string(100000, 'e')), kIndexer), 400, "invalid_field", "eventId");
+  expect_error(c.post("/v1/vehan/locks", lock(std::string(257, 'e')), kIndexer), 400, "invalid_field", "eventId");
+  expect_error(c.post("/v1/vehan/locks", lock("tx\n1"), kIndexer), 400, "invalid_field", "eventId");
+  expect_error(c.post("/v1/vehan/locks", lock(""), kIndexer), 400, "invalid_field", "eventId");
+  expect_error(c.post("/v1/credits/purchases", purchase(std::string(100000, 'p')), kIndexer), 400, "invalid_field", "eventId");
+  EXPECT_EQ(c.post("/v1/vehan/locks", lock(std::string(256, 'e')), kIndexer).status, 200);  // the cap itself is allowed
+  EXPECT_EQ(c.post("/v1/credits/purchases", purchase(std::string(256, 'p')), kIndexer).status, 201);
+}
+
+TEST_F(HttpServerTest, RefusalsNameTheRequestsField) {
+  start();
+  auto c = client();
+  const std::string owner = "0x00000000000000000000000000000000000000b1";
+  auto lock = [&](const char* path, const std::string& id, std::uint64_t unlock) {
+    return c.post(path, json{{"eventId", id}, {"owner", owner}, {"amount", "1000"}, {"unlockTime", unlock}, {"at", kNow}}.dump(), kIndexer);
+  };
+  expect_error(lock("/v1/vehan/locks", "a", kNow - 1), 400, "unlock_in_past", "unlockTime");
+  expect_error(lock("/v1/vehan/locks", "b", kNow + 10 * 365 * 86400), 400, "unlock_too_far", "unlockTime");
+  ASSERT_EQ(lock("/v1/vehan/locks", "c", kNow + 86400 * 30).status, 200);
+  expect_error(c.post("/v1/vehan/locks/extend", json{{"eventId", "d"}, {"owner", owner}, {"unlockTime", kNow + 86400}, {"at", kNow}}.dump(), kIndexer),
+               409, "unlock_not_later", "unlockTime");
+  expect_error(lock("/v1/vehan/locks", "c", kNow + 86400 * 31), 409, "event_id_conflict", "eventId");
+  auto purchase = [&](const std::string& id, const char* amount) {
+    return c.post("/v1/credits/purchases", json{{"eventId", id}, {"buyer", owner}, {"hanAmount", amount}, {"at", kNow}}.dump(), kIndexer);
+  };
+  expect_error(purchase("p0", "0"), 400, "zero_amount", "hanAmount");
+  expect_error(purchase("p1", "1500000000000000000"), 400, "not_whole_credits", "hanAmount");
+  ASSERT_EQ(purchase("p2", "1000000000000000000").status, 201);
+  expect_error(purchase("p2", "2000000000000000000"), 409, "event_id_conflict", "eventId");
+  // The log: `to` beyond the log is the parameter `to` (the registry checks it as a tree size).
+  expect_error(c.get("/v1/log/proof/consistency?from=1&to=99"), 400, "size_out_of_range", "to");
+  expect_error(c.get("/v1/log/proof/inclusion?index=0&size=99"), 400, "size_out_of_range", "size");
 }
 
 TEST_F(HttpServerTest, CustomMethodsShareOneMetricsSeries) {
@@ -300,7 +440,7 @@ TEST_F(HttpServerTest, DeviceBindingSignedByTheContributor) {
   EXPECT_EQ(first.json()["device"], device.address().checksummed());
   EXPECT_EQ(c.post("/v1/devices", body(b, contributor), kIngest).status, 200);  // the same binding, retried
   eip712::DeviceBinding rebind{device.address(), other.address(), kNow};
-  expect_error(c.post("/v1/devices", body(rebind, other), kIngest), 409, "device_already_bound", "device");
+  expect_error(c.post("/v1/devices", body(rebind, other), kIngest), 409, "device_already_bound", "typedData.message.device");
   json wrong_domain = json::parse(body(b, contributor));
   wrong_domain["typedData"]["domain"]["chainId"] = 1;
   expect_error(c.post("/v1/devices", wrong_domain.dump(), kIngest), 400, "domain_mismatch", "typedData.domain.chainId");

@@ -2,6 +2,7 @@
 
 #include "han/eip712/json_strict.h"
 #include "han/gateway/pipeline.h"
+#include "han/gateway/request_fields.h"
 
 #include <charconv>
 
@@ -39,6 +40,13 @@ Got<nlohmann::json> json_object_body(const Request& req) {
   return std::move(*j);
 }
 
+Got<nlohmann::json> json_object_body(const Request& req, const std::set<std::string>& known) {
+  auto body = json_object_body(req);
+  if (refusal(body)) return body;
+  if (auto s = only_known_fields(std::get<nlohmann::json>(body), known); !s) return error_answer(400, s.error());
+  return body;
+}
+
 Got<std::string> string_field(const nlohmann::json& obj, const std::string& key) {
   const auto it = obj.find(key);
   if (it == obj.end() || it->is_null()) return missing(key);
@@ -72,6 +80,12 @@ Got<uint256> amount_field(const nlohmann::json& obj, const std::string& key) {
   return *v;
 }
 
+Got<std::string> text_field(const nlohmann::json& obj, const std::string& key) {
+  auto s = gateway::text_field(obj, key, true);
+  if (!s) return error_answer(400, s.error());
+  return std::move(*s);
+}
+
 Got<std::uint64_t> u64_query(const Request& req, const std::string& key, std::optional<std::uint64_t> fallback) {
   const auto it = req.query.find(key);
   if (it == req.query.end()) {
@@ -92,6 +106,16 @@ Answer library_error(const Error& e) {
   Answer a = error_answer(status_for(e), e);
   if (a.status == 503) a.retry_after_s = 1;
   return a;
+}
+
+Answer library_error(Error e, std::initializer_list<std::pair<const char*, const char*>> request_names) {
+  for (const auto& [library, request] : request_names) {
+    if (e.field == library) {
+      e.field = request;
+      break;
+    }
+  }
+  return library_error(e);
 }
 
 }  // namespace han::gateway::http

@@ -10,10 +10,17 @@ namespace han::gateway::http {
 
 namespace {
 
+// "Bearer" in any case (an auth scheme is case-insensitive, RFC 9110 §11.1), one or more spaces, the key.
 std::optional<std::string_view> bearer_token(std::string_view header) {
-  constexpr std::string_view kPrefix = "Bearer ";
-  if (header.size() <= kPrefix.size() || header.substr(0, kPrefix.size()) != kPrefix) return std::nullopt;
-  return header.substr(kPrefix.size());
+  constexpr std::string_view kScheme = "bearer";
+  if (header.size() <= kScheme.size() || header[kScheme.size()] != ' ') return std::nullopt;
+  for (std::size_t i = 0; i < kScheme.size(); ++i) {
+    const char c = header[i];
+    if ((c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c) != kScheme[i]) return std::nullopt;
+  }
+  const std::size_t key = header.find_first_not_of(' ', kScheme.size());
+  if (key == std::string_view::npos) return std::nullopt;
+  return header.substr(key);
 }
 
 // A stable, non-reversible id for a key: the rate limiter and the queues count by it, logs may show it.

@@ -14,7 +14,7 @@ using registry::Role;
 using registry::VeEvent;
 
 Answer bind_device(registry::Registry& reg, const Request& req) {
-  auto body = json_object_body(req);
+  auto body = json_object_body(req, {"typedData", "signature"});
   if (auto* a = refusal(body)) return *a;
   const json& b = std::get<json>(body);
   if (!b.contains("typedData") || !b["typedData"].is_object()) {
@@ -32,7 +32,9 @@ Answer bind_device(registry::Registry& reg, const Request& req) {
   if (!sig) return error_answer(400, "invalid_signature", sig.error().detail, "signature");
   auto before = reg.device_contributor(binding->device);
   if (!before) return library_error(before.error());
-  if (auto s = reg.bind_device(*binding, *sig); !s) return library_error(s.error());
+  if (auto s = reg.bind_device(*binding, *sig); !s) {
+    return library_error(s.error(), {{"device", "typedData.message.device"}, {"contributor", "typedData.message.contributor"}});
+  }
   return Answer{*before ? 200 : 201,
                 {{"device", binding->device.checksummed()}, {"contributor", binding->contributor.checksummed()},
                  {"boundAt", binding->bound_at}},
@@ -46,14 +48,28 @@ json lock_json(const registry::Registry& reg, const Address& owner, std::uint64_
           {"unlockTime", lock ? lock->unlock_time : 0}, {"power", power ? to_decimal(*power) : "0"}, {"at", t}};
 }
 
+// The body's fields for each operation: exactly those it reads.
+const std::set<std::string>& ve_fields(VeEvent::Op op) {
+  static const std::set<std::string> kCreate{"eventId", "owner", "at", "amount", "unlockTime"},
+      kIncrease{"eventId", "owner", "at", "amount"}, kExtend{"eventId", "owner", "at", "unlockTime"},
+      kWithdraw{"eventId", "owner", "at"};
+  switch (op) {
+    case VeEvent::Op::create: return kCreate;
+    case VeEvent::Op::increase_amount: return kIncrease;
+    case VeEvent::Op::extend: return kExtend;
+    case VeEvent::Op::withdraw: break;
+  }
+  return kWithdraw;
+}
+
 // One mirrored VotingEscrow event; which fields it needs depends on the operation.
 Answer ve_event(registry::Registry& reg, VeEvent::Op op, const Request& req) {
-  auto body = json_object_body(req);
+  auto body = json_object_body(req, ve_fields(op));
   if (auto* a = refusal(body)) return *a;
   const json& b = std::get<json>(body);
   VeEvent e;
   e.op = op;
-  auto id = string_field(b, "eventId");
+  auto id = text_field(b, "eventId");
   if (auto* a = refusal(id)) return *a;
   e.event_id = std::get<std::string>(id);
   auto owner = address_field(b, "owner");
@@ -72,7 +88,7 @@ Answer ve_event(registry::Registry& reg, VeEvent::Op op, const Request& req) {
     if (auto* a = refusal(unlock)) return *a;
     e.unlock_time = std::get<std::uint64_t>(unlock);
   }
-  if (auto s = reg.apply_ve_event(e); !s) return library_error(s.error());
+  if (auto s = reg.apply_ve_event(e); !s) return library_error(s.error(), {{"unlock_time", "unlockTime"}, {"event_id", "eventId"}});
   return Answer{200, lock_json(reg, e.owner, e.at), {}};
 }
 
@@ -85,11 +101,11 @@ Answer ve_read(const registry::Registry& reg, const RouteContext& ctx, const Req
 }
 
 Answer purchase(registry::Registry& reg, const Request& req) {
-  auto body = json_object_body(req);
+  auto body = json_object_body(req, {"eventId", "buyer", "hanAmount", "at"});
   if (auto* a = refusal(body)) return *a;
   const json& b = std::get<json>(body);
   registry::CreditPurchase p;
-  auto id = string_field(b, "eventId");
+  auto id = text_field(b, "eventId");
   if (auto* a = refusal(id)) return *a;
   p.event_id = std::get<std::string>(id);
   auto buyer = address_field(b, "buyer");
@@ -102,7 +118,7 @@ Answer purchase(registry::Registry& reg, const Request& req) {
   if (auto* a = refusal(at)) return *a;
   p.at = std::get<std::uint64_t>(at);
   auto r = reg.purchase_credits(p);
-  if (!r) return library_error(r.error());
+  if (!r) return library_error(r.error(), {{"han_amount", "hanAmount"}, {"event_id", "eventId"}});
   json routed = json::object();
   for (std::size_t i = 0; i < registry::kPoolCount; ++i) {
     routed[std::string(registry::pool_name(static_cast<registry::Pool>(i)))] = to_decimal(r->routed[i]);

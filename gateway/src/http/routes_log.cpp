@@ -77,7 +77,7 @@ Answer consistency(const registry::Registry& reg, const Request& req) {
   if (auto* a = refusal(to)) return *a;
   const std::uint64_t m = std::get<std::uint64_t>(from), n = std::get<std::uint64_t>(to);
   auto proof = reg.consistency_proof(m, n);
-  if (!proof) return library_error(proof.error());
+  if (!proof) return library_error(proof.error(), {{"size", "to"}});  // the registry checks `to` as a tree size
   auto root1 = reg.log_root(m);
   if (!root1) return library_error(root1.error());
   auto root2 = reg.log_root(n);
