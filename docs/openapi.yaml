@@ -25,7 +25,7 @@ servers:
   - url: http://127.0.0.1:8740
 components:
   securitySchemes:
-    apiKey: {type: http, scheme: bearer, description: "roles: ingest, indexer, auditor, admin"}
+    apiKey: {type: http, scheme: bearer, description: "roles: ingest, indexer, auditor, admin; the scheme in any case (bearer, BEARER)"}
   headers:
     RetryAfter: {description: seconds to wait, schema: {type: integer}}
   schemas:
@@ -33,7 +33,7 @@ components:
       type: object
       required: [error, detail, field]
       properties:
-        error: {type: string, description: "stable code, e.g. missing_field, invalid_field, invalid_json, unknown_field, unauthorized, forbidden, rate_limited, queue_full, client_queue_full, shutting_down, too_many_connections, body_too_large, headers_too_large, bad_request, not_found, method_not_allowed, not_ready, db_busy, internal_error, claims_disabled, device_not_bound, invalid_submission_signature, episode_hash_mismatch, cosigner_mode, quorum_not_met"}
+        error: {type: string, description: "stable code, e.g. missing_field, invalid_field, invalid_json, json_too_deep, json_duplicate_key, unknown_field, unauthorized, forbidden, rate_limited, queue_full, client_queue_full, shutting_down, too_many_connections, too_many_connections_per_ip, body_too_large, headers_too_large, bad_request, not_found, method_not_allowed, not_ready, db_busy, internal_error, claims_disabled, device_not_bound, invalid_submission_signature, episode_hash_mismatch, cosigner_mode, quorum_not_met"}
         detail: {type: string}
         field: {type: string, description: "the offending input path (e.g. motionCsv.frames[3].joints[2], Authorization, index); empty when none"}
     Address: {type: string, pattern: "^0x[0-9a-fA-F]{40}$"}
@@ -135,8 +135,9 @@ components:
     VeCreate:
       type: object
       required: [eventId, owner, amount, unlockTime, at]
+      additionalProperties: false
       properties:
-        eventId: {type: string, description: "the chain event's id (txhash:logIndex)"}
+        eventId: {type: string, minLength: 1, maxLength: 256, description: "the chain event's id (txhash:logIndex); at most 256 bytes, no control characters"}
         owner: {$ref: "#/components/schemas/Address"}
         amount: {$ref: "#/components/schemas/Wei"}
         unlockTime: {type: integer, description: rounded down to a week}
@@ -236,7 +237,7 @@ components:
       headers: {Retry-After: {$ref: "#/components/headers/RetryAfter"}}
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
     Overload:
-      description: "429 rate_limited (this key's rate, checked before the body is read) or client_queue_full (its share of the validator pool) / 503 queue_full, shutting_down (and on the routes that have them not_ready, db_busy, quorum_not_met)"
+      description: "429 rate_limited (this key's rate, checked before the body is read) or client_queue_full (its share of the validator pool) / 503 queue_full, shutting_down (and on the routes that have them not_ready, db_busy, quorum_not_met); on any path, before a byte is read: 503 too_many_connections, 429 too_many_connections_per_ip"
       headers: {Retry-After: {$ref: "#/components/headers/RetryAfter"}}
       content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
 paths:
@@ -272,14 +273,16 @@ paths:
       summary: Dry run of the gate (no attestation, nothing recorded)
       security: [{apiKey: []}]
       description: "role ingest or auditor. Body: `motion`, or `motionCsv` with `fps` (default 30), as in
-        POST /v1/episodes; `robot`, when given, must be this gateway's; other fields are not read. A rejected
-        motion is 200 with band 0 (nothing is recorded). Runs on the bounded validator pool."
+        POST /v1/episodes, and `robot` (optional: when given, it must be this gateway's); any other key, another
+        episode field included, is 400 unknown_field (the dry run reads nothing else). A rejected motion is 200
+        with band 0 (nothing is recorded). Runs on the bounded validator pool."
       requestBody:
         required: true
         content:
           application/json:
             schema:
               type: object
+              additionalProperties: false
               properties:
                 motion: {type: object, description: "SPEC §4.1 JSON motion"}
                 motionCsv: {type: string}
@@ -410,6 +413,7 @@ paths:
             schema:
               type: object
               required: [typedData, signature]
+              additionalProperties: false
               properties:
                 typedData: {$ref: "#/components/schemas/TypedData"}
                 signature: {$ref: "#/components/schemas/Signature"}
@@ -440,21 +444,21 @@ paths:
         "429": {$ref: "#/components/responses/Overload"}
   /v1/vehan/locks/increase:
     post:
-      summary: Mirror increase_amount (body eventId, owner, amount, at)
+      summary: Mirror increase_amount (body eventId, owner, amount, at; no other key)
       security: [{apiKey: []}]
       description: role indexer
       requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
       responses: *veResponses
   /v1/vehan/locks/extend:
     post:
-      summary: Mirror increase_unlock_time (body eventId, owner, unlockTime, at)
+      summary: Mirror increase_unlock_time (body eventId, owner, unlockTime, at; no other key)
       security: [{apiKey: []}]
       description: role indexer
       requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
       responses: *veResponses
   /v1/vehan/locks/withdraw:
     post:
-      summary: Mirror withdraw (body eventId, owner, at)
+      summary: Mirror withdraw (body eventId, owner, at; no other key)
       security: [{apiKey: []}]
       description: role indexer
       requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
@@ -484,8 +488,9 @@ paths:
             schema:
               type: object
               required: [eventId, buyer, hanAmount, at]
+              additionalProperties: false
               properties:
-                eventId: {type: string}
+                eventId: {type: string, minLength: 1, maxLength: 256}
                 buyer: {$ref: "#/components/schemas/Address"}
                 hanAmount: {$ref: "#/components/schemas/Wei"}
                 at: {type: integer}
