@@ -1,6 +1,7 @@
 // check_gateway_config: the values of a loaded config must hold together (SPEC §2 step 6, §6.2, §3).
 #include <cmath>
 
+#include "han/chain/http_client.h"
 #include "han/gateway/config.h"
 #include "han/registry/quorum.h"
 #include "han/registry/registry.h"
@@ -85,6 +86,30 @@ Status check_quorum_config(const QuorumConfig& q) {
   return ok_status();
 }
 
+// The numbers always (a typo is caught before anchoring is switched on); the node, the key files and the
+// contract only when enabled. The key files themselves are read, with their mode checks, at `serve` start.
+Status check_chain_config(const ChainConfig& ch, const eip712::Domain& domain) {
+  if (ch.anchor_interval_s < 1 || ch.anchor_interval_s > 86400)
+    return invalid_config("chain.anchor_interval_s", "must be in [1, 86400]");
+  if (ch.confirmations < 1 || ch.confirmations > 1000) return invalid_config("chain.confirmations", "must be in [1, 1000]");
+  if (ch.resend_after_s < 1 || ch.resend_after_s > 86400)
+    return invalid_config("chain.resend_after_s", "must be in [1, 86400]");
+  if (ch.rpc_timeout_ms < 1 || ch.rpc_timeout_ms > 600000)
+    return invalid_config("chain.rpc_timeout_ms", "must be in [1, 600000]");
+  if (!ch.enabled) return ok_status();
+  if (!chain::parse_http_url(ch.rpc_url))
+    return invalid_config("chain.rpc_url", "must be http://HOST:PORT[/PATH] when chain.enabled");
+  if (ch.keystore.empty()) return invalid_config("chain.keystore", "is required when chain.enabled (the sender's keystore)");
+  if (ch.password_file.empty()) return invalid_config("chain.password_file", "is required when chain.enabled");
+  if (domain.verifying_contract.is_zero())
+    return invalid_config("chain.proof_registry", "anchoring needs the ProofRegistry: domain.verifying_contract is zero");
+  if (!ch.proof_registry.is_zero() && ch.proof_registry != domain.verifying_contract)
+    return invalid_config("chain.proof_registry", "differs from domain.verifying_contract " +
+                                                      domain.verifying_contract.checksummed() +
+                                                      " (the contract checks checkpoints under its own domain)");
+  return ok_status();
+}
+
 // A page of quorum.page_entries entries must fit this node's server.max_body_bytes (a co-signer with the
 // same config takes it): 70 bytes of JSON per 0x-hex digest ("0x" + 64 hex, quotes, comma), plus the
 // envelope: the checkpoint's typed data (about 1 KiB) and a consistency proof (≤ 64 digests at any real
@@ -114,6 +139,7 @@ Status check_gateway_config(const GatewayConfig& c) {
   if (auto q = check_quality(c.quality); !q) return q;
   if (auto q = check_quorum_config(c.quorum); !q) return q;
   if (auto l = check_limits(c); !l) return l;
+  if (auto ch = check_chain_config(c.chain, c.registry.domain); !ch) return ch;
   return check_page_fits_body(c);
 }
 

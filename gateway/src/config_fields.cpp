@@ -179,6 +179,17 @@ Status set_cosigners(const toml::node& n, GatewayConfig& c, const std::string& n
   return ok_status();
 }
 
+// "" or an address; "" (or the zero address) means the domain's verifyingContract.
+Status set_proof_registry(const toml::node& n, GatewayConfig& c, const std::string& name) {
+  auto s = get_text(n, name);
+  if (!s) return s.error();
+  if (s->empty()) {
+    c.chain.proof_registry = Address{};
+    return ok_status();
+  }
+  return assign(get_address(n, name), c.chain.proof_registry);
+}
+
 std::vector<Field> make_fields() {
   using C = GatewayConfig;
   std::vector<Field> f = {
@@ -239,6 +250,15 @@ std::vector<Field> make_fields() {
       plain("quorum", "timeout_ms", [](C& c) -> auto& { return c.quorum.timeout_ms; }),
       plain("quorum", "max_skew_s", [](C& c) -> auto& { return c.quorum.max_skew_s; }),
       plain("quorum", "page_entries", [](C& c) -> auto& { return c.quorum.page_entries; }),
+      plain("chain", "enabled", [](C& c) -> auto& { return c.chain.enabled; }),
+      plain("chain", "rpc_url", [](C& c) -> auto& { return c.chain.rpc_url; }),
+      {"chain", "proof_registry", true, set_proof_registry},
+      plain("chain", "keystore", [](C& c) -> auto& { return c.chain.keystore; }),
+      plain("chain", "password_file", [](C& c) -> auto& { return c.chain.password_file; }),
+      plain("chain", "anchor_interval_s", [](C& c) -> auto& { return c.chain.anchor_interval_s; }),
+      plain("chain", "confirmations", [](C& c) -> auto& { return c.chain.confirmations; }),
+      plain("chain", "resend_after_s", [](C& c) -> auto& { return c.chain.resend_after_s; }),
+      plain("chain", "rpc_timeout_ms", [](C& c) -> auto& { return c.chain.rpc_timeout_ms; }),
   };
   return f;
 }
@@ -251,7 +271,7 @@ const std::vector<Field>& fields() {
 }
 
 const std::vector<std::string>& sections() {
-  static const std::vector<std::string> kSections = {"domain", "ledger", "quality", "episodes", "gate", "server", "quorum"};
+  static const std::vector<std::string> kSections = {"domain", "ledger", "quality", "episodes", "gate", "server", "quorum", "chain"};
   return kSections;
 }
 

@@ -70,6 +70,10 @@ GatewayPaths gateway_paths(const std::string& data_dir) {
 Result<GatewayHandle> open_gateway(const std::string& data_dir, const GatewayConfig& config, bool cosigner,
                                    const std::string& database) {
   if (auto c = check_gateway_config(config); !c) return c.error();
+  if (cosigner && config.chain.enabled) {  // its leader anchors the log; a second sender would race its nonces
+    return make_error("config_invalid", "chain.enabled: a co-signer never anchors checkpoints (its leader does); "
+                      "set chain.enabled = false (HAN_CHAIN_ENABLED=false) for --cosigner", "chain.enabled");
+  }
   GatewayHandle h;
   h.paths = gateway_paths(data_dir);
   if (auto s = ensure_private_dir(data_dir, h.paths.private_dir); !s) return s.error();

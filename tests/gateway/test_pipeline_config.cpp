@@ -67,6 +67,58 @@ TEST(GatewayConfig, ErrorsNameTheKey) {
             "loaded");
 }
 
+// [chain] (anchoring from serve): off in the shipped file; every field checked, each error naming it.
+TEST(GatewayConfig, ChainSectionErrorsNameTheField) {
+  auto shipped = load_gateway_config(default_gateway_config_path());
+  ASSERT_TRUE(shipped.ok()) << shipped.error().detail;
+  EXPECT_FALSE(shipped->chain.enabled);
+  EXPECT_EQ(shipped->chain.anchor_interval_s, 3600u);
+  EXPECT_EQ(shipped->chain.confirmations, 2u);
+  EXPECT_EQ(shipped->chain.resend_after_s, 30u);
+
+  const std::string contract = "0x00000000000000000000000000000000000000aa";
+  const std::string domain = "[domain]\nverifying_contract = \"" + contract + "\"\n";
+  const std::string on = "[chain]\nenabled = true\n";
+  const std::string url = "rpc_url = \"http://127.0.0.1:8545\"\n";
+  const std::string keys = "keystore = \"/k.json\"\npassword_file = \"/k.pw\"\n";
+  EXPECT_EQ(refused(domain + on + url + keys), "loaded");
+  EXPECT_EQ(refused(domain + on + url + keys + "proof_registry = \"" + contract + "\"\n"), "loaded");
+  EXPECT_EQ(refused(domain + on + url + keys + "proof_registry = \"\"\n"), "loaded");
+  EXPECT_EQ(refused(on), "chain.rpc_url");
+  EXPECT_EQ(refused(domain + on + "rpc_url = \"https://node\"\n" + keys), "chain.rpc_url");
+  EXPECT_EQ(refused(domain + on + url), "chain.keystore");
+  EXPECT_EQ(refused(domain + on + url + "keystore = \"/k.json\"\n"), "chain.password_file");
+  EXPECT_EQ(refused(on + url + keys), "chain.proof_registry") << "the development domain's zero contract";
+  EXPECT_EQ(refused(domain + on + url + keys + "proof_registry = \"0x00000000000000000000000000000000000000bb\"\n"),
+            "chain.proof_registry");
+  EXPECT_EQ(refused("[chain]\nproof_registry = \"0x12\"\n"), "chain.proof_registry");
+  EXPECT_EQ(refused("[chain]\nenabled = \"yes\"\n"), "chain.enabled");
+  EXPECT_EQ(refused("[chain]\nrpc_ur = \"http://x:1\"\n"), "chain.rpc_ur");
+  EXPECT_EQ(refused("[chain]\nkeystore = 5\n"), "chain.keystore");
+  EXPECT_EQ(refused("[chain]\nanchor_interval_s = 0\n"), "chain.anchor_interval_s");
+  EXPECT_EQ(refused("[chain]\nanchor_interval_s = 86401\n"), "chain.anchor_interval_s");
+  EXPECT_EQ(refused("[chain]\nconfirmations = 0\n"), "chain.confirmations");
+  EXPECT_EQ(refused("[chain]\nresend_after_s = -1\n"), "chain.resend_after_s");
+  EXPECT_EQ(refused("[chain]\nrpc_timeout_ms = 0\n"), "chain.rpc_timeout_ms");
+  // Disabled, the node and the key files are not needed; the environment reaches every field.
+  EXPECT_EQ(refused("[chain]\nenabled = false\n"), "loaded");
+  EXPECT_EQ(refused("", {{"HAN_CHAIN_ENABLED", "true"}}), "chain.rpc_url");
+  EXPECT_EQ(refused("", {{"HAN_CHAIN_ANCHOR_INTERVAL_S", "0"}}), "chain.anchor_interval_s");
+  auto env = parse_gateway_config(domain, {{"HAN_CHAIN_ENABLED", "true"}, {"HAN_CHAIN_RPC_URL", "http://127.0.0.1:1/x"},
+                                           {"HAN_CHAIN_KEYSTORE", "/k.json"}, {"HAN_CHAIN_PASSWORD_FILE", "/k.pw"},
+                                           {"HAN_CHAIN_ANCHOR_INTERVAL_S", "5"}});
+  ASSERT_TRUE(env.ok()) << env.error().detail;
+  EXPECT_TRUE(env->chain.enabled);
+  EXPECT_EQ(env->chain.rpc_url, "http://127.0.0.1:1/x");
+  EXPECT_EQ(env->chain.anchor_interval_s, 5u);
+
+  // A co-signer never anchors: open_gateway refuses before it touches the data dir.
+  auto c = parse_gateway_config(domain + on + url + keys, {}).value();
+  auto refused_cosigner = open_gateway("/nonexistent/never-made", c, true);
+  ASSERT_FALSE(refused_cosigner.ok());
+  EXPECT_EQ(refused_cosigner.error().field, "chain.enabled");
+}
+
 // Review defect: the quality checks took +inf (the TOML reader refuses it, a config built in code did not):
 // alpha = inf made N = NaN for an exact duplicate and diversity_gain = inf a NaN factor at diversity 0, which
 // the registry refuses to store, after signing. Pipeline::create runs this check.

@@ -70,6 +70,20 @@ struct QuorumConfig {
   std::uint64_t page_entries = 4096;
 };
 
+/// [chain] (SPEC §8, docs/chain.md "Anchoring from serve"): `hanctl serve` anchors the newest signed
+/// LogCheckpoint on ProofRegistry by itself. Off by default: the embedded default start needs no node.
+struct ChainConfig {
+  bool enabled = false;
+  std::string rpc_url;                     ///< http://HOST:PORT[/PATH] of the chain node
+  Address proof_registry;                  ///< zero: [domain].verifying_contract (it must equal it otherwise)
+  std::string keystore;                    ///< the sender's V3 keystore (pays for the transactions; mode 0600/0400)
+  std::string password_file;               ///< its password file (mode 0600/0400)
+  std::uint64_t anchor_interval_s = 3600;  ///< how often the newest checkpoint is anchored when not yet anchored
+  std::uint64_t confirmations = 2;         ///< blocks deep before a publication is confirmed (1 = mined)
+  std::uint64_t resend_after_s = 30;       ///< without a receipt this long: a fee-bumped replacement
+  unsigned rpc_timeout_ms = 10000;         ///< each JSON-RPC call (bounds how long a stop waits for the loop)
+};
+
 /// The gateway's registry defaults: base capacity > 0, so a fresh contributor's submissions are eligible.
 inline registry::RegistryConfig default_registry_config() {
   registry::RegistryConfig c;
@@ -87,6 +101,7 @@ struct GatewayConfig {
   std::string gate_config_path;          ///< [gate] path of gate.json (default HAN_CONFIG_DIR/gate.json)
   std::string robots_dir;                ///< [gate] robots folder (default the project's robots/)
   QuorumConfig quorum;                   ///< [quorum]
+  ChainConfig chain;                     ///< [chain]
 };
 
 /// Reads `path` (the default file when empty), then the environment overrides.
@@ -98,7 +113,8 @@ Result<GatewayConfig> parse_gateway_config(std::string_view toml_text, const std
 /// HAN_CONFIG_DIR/gateway.toml.
 std::string default_gateway_config_path();
 /// Fails (`config_invalid` naming the key) unless the values can hold together: weights summing to 1,
-/// the ledger rules, a non-zero verifyingContract outside development mode, positive limits.
+/// the ledger rules, a non-zero verifyingContract outside development mode, positive limits, and with
+/// chain.enabled an RPC URL, the sender's key files and the ProofRegistry of the domain.
 Status check_gateway_config(const GatewayConfig& c);
 
 }  // namespace han::gateway

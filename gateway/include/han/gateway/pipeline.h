@@ -110,6 +110,7 @@ struct GatewayHandle {
 };
 /// `cosigner`: `hanctl serve --cosigner` (own key, gate and signing record; signs only what it re-derived).
 /// Otherwise a quorum config with co-signers makes this node their leader.
+/// With `cosigner`, chain.enabled is refused (`config_invalid`, field chain.enabled): a co-signer never anchors.
 /// `database`: the registry location when not the SQLite file in DIR — a `postgresql://…` URI that
 /// several instances share (each with its own DIR holding the same keystore). The database pins the
 /// domain, ledger config and oracle key: an instance with another is refused.
