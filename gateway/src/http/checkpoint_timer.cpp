@@ -1,6 +1,6 @@
 #include "checkpoint_timer.h"
 
-#include "json_log.h"
+#include "han/gateway/http/json_log.h"
 
 namespace han::gateway::http {
 

@@ -4,7 +4,7 @@
 #include <chrono>
 
 #include "han/eip712/hash.h"
-#include "json_log.h"
+#include "han/gateway/http/json_log.h"
 
 namespace han::gateway::http {
 

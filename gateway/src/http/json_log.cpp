@@ -1,4 +1,4 @@
-#include "json_log.h"
+#include "han/gateway/http/json_log.h"
 
 #include <chrono>
 #include <ctime>

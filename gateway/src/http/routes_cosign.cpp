@@ -2,7 +2,7 @@
 // this node, proposes attestations and checkpoints (a large gap of log entries in pages first); the
 // Pipeline decides. On the validator pool: an attestation re-runs the gate, a page is hashed and fsync-ed.
 #include "body.h"
-#include "json_log.h"
+#include "han/gateway/http/json_log.h"
 #include "routes.h"
 
 namespace han::gateway::http {

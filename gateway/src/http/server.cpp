@@ -12,7 +12,7 @@
 
 #include "checkpoint_timer.h"
 #include "core.h"
-#include "json_log.h"
+#include "han/gateway/http/json_log.h"
 #include "session.h"
 
 namespace han::gateway::http {

@@ -10,7 +10,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
-#include "json_log.h"
+#include "han/gateway/http/json_log.h"
 #include "read_request.h"
 
 namespace han::gateway::http {

@@ -1,4 +1,5 @@
-// Structured logs: one JSON object a line through spdlog. Callers pass only what is safe to print —
+// Structured logs: one JSON object a line through spdlog, for the server and what runs beside it in
+// `hanctl serve` (the [chain] anchoring loop). Callers pass only what is safe to print —
 // never a key, a password, an API key, an Authorization header or a request body.
 #pragma once
 
