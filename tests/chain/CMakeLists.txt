@@ -32,6 +32,14 @@ han_compiles_asio(quorum_e2e_tests)
 target_compile_definitions(quorum_e2e_tests PRIVATE HAN_HANCTL="$<TARGET_FILE:hanctl>")
 add_dependencies(quorum_e2e_tests hanctl)
 
+# Anchoring from `hanctl serve` ([chain]): a gateway anchors by itself, once across a kill -9, and after
+# the node was down; a loose key file or a co-signer with [chain] refuses to start.
+han_add_chain_test(anchor_e2e_tests test_anchor_serve.cpp)
+target_link_libraries(anchor_e2e_tests PRIVATE han::validator Boost::headers)
+han_compiles_asio(anchor_e2e_tests)
+target_compile_definitions(anchor_e2e_tests PRIVATE HAN_HANCTL="$<TARGET_FILE:hanctl>")
+add_dependencies(anchor_e2e_tests hanctl)
+
 # The quorum pieces without chain or server (fast): the quorum check, [quorum] config, a co-signer's log copy.
 add_executable(quorum_unit_tests test_quorum_unit.cpp)
 target_link_libraries(quorum_unit_tests PRIVATE han::gateway han::registry GTest::gtest GTest::gtest_main)

@@ -1,6 +1,7 @@
-// A `hanctl serve` process for the quorum tests: its own data dir (the oracle key written from a given
-// PrivateKey), its own environment (HAN_* overrides on top of this process's), started on a loopback port
-// read from its `listening on` line, stopped with SIGTERM (or SIGKILL for "down").
+// A `hanctl serve` process for the quorum and anchoring tests: its own data dir (the oracle key written from
+// a given PrivateKey), its own environment (HAN_* overrides on top of this process's), started on a loopback
+// port read from its `listening on` line, stopped with SIGTERM (or SIGKILL for "down"); and the requests
+// they send it (a signed episode of the bundled walk, a device binding).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -19,7 +21,10 @@
 #include <vector>
 
 #include "chain_fixture.h"
+#include "han/eip712/hash.h"
 #include "han/eip712/keystore.h"
+#include "han/validator/motion_io.h"
+#include "http_client.h"
 #include "registry_fixture.h"
 
 extern char** environ;
@@ -143,5 +148,43 @@ class GatewayNode {
   pid_t pid_ = -1;
   unsigned short port_ = 0;
 };
+
+/// A request to a served gateway, with `Bearer key` when given.
+inline HttpReply call(const GatewayNode& n, const std::string& method, const std::string& path,
+                      const nlohmann::json& body = nullptr, const std::string& key = {}) {
+  HttpClient c("127.0.0.1", n.port());
+  std::map<std::string, std::string> h;
+  if (!key.empty()) h["Authorization"] = "Bearer " + key;
+  return c.request(method, path, body.is_null() ? std::string() : body.dump(), h);
+}
+
+/// The first `frames` frames of the bundled walk (another count: another episode).
+inline std::string walk_frames(std::size_t frames) {
+  std::ifstream in(std::string(HAN_SOURCE_DIR) + "/robots/unitree_g1/samples/walk_0.5.csv");
+  std::string out, line;
+  for (std::size_t i = 0; i < frames && std::getline(in, line); ++i) out += line + "\n";
+  return out;
+}
+
+/// A POST /v1/episodes body of those frames, signed by `device` for `contributor` under `domain`.
+inline nlohmann::json signed_episode(std::size_t frames, const PrivateKey& device, const Address& contributor,
+                                     const eip712::Domain& domain) {
+  const std::string csv = walk_frames(frames);
+  const auto motion = validator::parse_motion_csv(csv, 30, {}).value();
+  const auto now = static_cast<std::uint64_t>(std::time(nullptr));
+  const eip712::EpisodeSubmission s{validator::episode_hash(motion), contributor, eip712::task_id("walk_forward"), now};
+  return {{"robot", "unitree_g1"}, {"task", "walk_forward"}, {"contributor", contributor.checksummed()},
+          {"capturedAt", now}, {"motionCsv", csv}, {"fps", 30},
+          {"submissionSignature", sign_digest(device, eip712::digest(s, domain)).hex()},
+          {"scores", {{"V1", 0.9}, {"V2", 0.8}, {"V3", 0.7}}}, {"diversity", 0.5}};
+}
+
+/// A POST /v1/devices body: `device` bound to `contributor`, signed by the contributor.
+inline nlohmann::json device_binding(const PrivateKey& device, const PrivateKey& contributor,
+                                     const eip712::Domain& domain) {
+  const eip712::DeviceBinding b{device.address(), contributor.address(), static_cast<std::uint64_t>(std::time(nullptr))};
+  return {{"typedData", eip712::to_typed_data(b, domain)},
+          {"signature", sign_digest(contributor, eip712::digest(b, domain)).hex()}};
+}
 
 }  // namespace han::test

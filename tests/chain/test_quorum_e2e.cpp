@@ -25,13 +25,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string walk_frames(std::size_t frames) {
-  std::ifstream in(std::string(HAN_SOURCE_DIR) + "/robots/unitree_g1/samples/walk_0.5.csv");
-  std::string out, line;
-  for (std::size_t i = 0; i < frames && std::getline(in, line); ++i) out += line + "\n";
-  return out;
-}
-
 struct Cluster {
   std::unique_ptr<GatewayNode> leader, c1, c2;
   std::string leader_ingest, leader_admin;
@@ -96,25 +89,9 @@ class Quorum : public ChainE2E {
     ASSERT_TRUE(k) << "no cluster";
   }
 
-  static HttpReply call(const GatewayNode& n, const std::string& method, const std::string& path,
-                        const json& body = nullptr, const std::string& key = {}) {
-    HttpClient c("127.0.0.1", n.port());
-    std::map<std::string, std::string> h;
-    if (!key.empty()) h["Authorization"] = "Bearer " + key;
-    return c.request(method, path, body.is_null() ? std::string() : body.dump(), h);
-  }
-
   /// A signed POST /v1/episodes body: the first `frames` frames of the bundled walk.
   static json episode(std::size_t frames) {
-    const std::string csv = walk_frames(frames);
-    const auto motion = validator::parse_motion_csv(csv, 30, {}).value();
-    const std::uint64_t now = ChainE2E::now();
-    const eip712::EpisodeSubmission s{validator::episode_hash(motion), k->contributor.address(),
-                                      eip712::task_id("walk_forward"), now};
-    return {{"robot", "unitree_g1"}, {"task", "walk_forward"}, {"contributor", k->contributor.address().checksummed()},
-            {"capturedAt", now}, {"motionCsv", csv}, {"fps", 30},
-            {"submissionSignature", sign_digest(k->device, eip712::digest(s, k->domain)).hex()},
-            {"scores", {{"V1", 0.9}, {"V2", 0.8}, {"V3", 0.7}}}, {"diversity", 0.5}};
+    return signed_episode(frames, k->device, k->contributor.address(), k->domain);
   }
 
   static std::vector<Signature> signatures_of(const json& served) {
@@ -144,9 +121,7 @@ class Quorum : public ChainE2E {
 };
 
 TEST_F(Quorum, ThreeNodesSignEveryAttestationAndEachVerifierAcceptsIt) {
-  const eip712::DeviceBinding binding{k->device.address(), k->contributor.address(), now()};
-  k->binding = {{"typedData", eip712::to_typed_data(binding, k->domain)},
-                {"signature", sign_digest(k->contributor, eip712::digest(binding, k->domain)).hex()}};
+  k->binding = device_binding(k->device, k->contributor, k->domain);
   const auto bound = call(*k->leader, "POST", "/v1/devices", k->binding, k->leader_ingest);
   ASSERT_EQ(bound.status, 201) << bound.body;
   const json served = accepted(60, {0, 1, 2});
