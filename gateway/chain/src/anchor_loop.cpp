@@ -1,16 +1,13 @@
 #include "han/chain/anchor_loop.h"
 
+#include <ctime>
+
 namespace han::chain {
 
 using registry::PublicationStatus;
 using registry::publication_status_name;
 
 namespace {
-
-std::uint64_t unix_seconds() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
-}
 
 // A node or database that is away comes back by itself; anything else needs the operator.
 AnchorLogLevel level_of(const Error& e) {
@@ -58,25 +55,38 @@ void AnchorLoop::run() {
   }
 }
 
+// This thread has no caller to throw to (std::terminate would end the gateway): whatever a step throws
+// is logged, and the next pass goes on.
 void AnchorLoop::pass() {
   failed_this_pass_ = false;
   try {
-    const std::uint64_t now = unix_seconds();
-    if (!publisher_) {
-      connect_and_resume(now);
-      if (!publisher_) return;
-    } else {
-      poll_unfinished(now);
+    steps(static_cast<std::uint64_t>(std::time(nullptr)));
+    if (!failed_this_pass_ && !last_failure_.empty()) {
+      log_(AnchorLogLevel::info, "anchor_recovered", {{"after", last_failure_}});
+      last_failure_.clear();
     }
-    if (!stop_) publish_newest(now);
   } catch (const std::exception& e) {
-    // This thread has no caller to throw to (std::terminate would end the gateway); the next pass goes on.
-    failed_this_pass_ = true;
-    log_(AnchorLogLevel::error, "anchor_exception", {{"what", e.what()}});
+    log_exception(e.what());
+  } catch (...) {
+    log_exception("unknown exception");
   }
-  if (!failed_this_pass_ && !last_failure_.empty()) {
-    log_(AnchorLogLevel::info, "anchor_recovered", {{"after", last_failure_}});
-    last_failure_.clear();
+}
+
+void AnchorLoop::steps(std::uint64_t now) {
+  if (!publisher_) {
+    connect_and_resume(now);
+    if (!publisher_) return;
+  } else {
+    poll_unfinished(now);
+  }
+  if (!stop_) publish_newest(now);
+}
+
+void AnchorLoop::log_exception(const char* what) noexcept {
+  try {
+    last_failure_ = "exception";
+    log_(AnchorLogLevel::error, "anchor_exception", {{"what", what}});
+  } catch (...) {  // the sink itself failed: nothing left to tell
   }
 }
 

@@ -62,6 +62,8 @@ class AnchorLoop {
   AnchorLoop(registry::Registry& registry, RpcClient rpc, PrivateKey sender, AnchorLoopConfig config, AnchorLog log);
   void run();
   void pass();  ///< one pass; an exception is logged, never thrown
+  void steps(std::uint64_t now);
+  void log_exception(const char* what) noexcept;
   void connect_and_resume(std::uint64_t now);
   void poll_unfinished(std::uint64_t now);
   void publish_newest(std::uint64_t now);
