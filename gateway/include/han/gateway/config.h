@@ -81,7 +81,7 @@ struct ChainConfig {
   std::uint64_t anchor_interval_s = 3600;  ///< how often the newest checkpoint is anchored when not yet anchored
   std::uint64_t confirmations = 2;         ///< blocks deep before a publication is confirmed (1 = mined)
   std::uint64_t resend_after_s = 30;       ///< without a receipt this long: a fee-bumped replacement
-  unsigned rpc_timeout_ms = 10000;         ///< each JSON-RPC call (bounds how long a stop waits for the loop)
+  unsigned rpc_timeout_ms = 10000;         ///< each JSON-RPC call (a stop waits for a step: a few such calls)
 };
 
 /// The gateway's registry defaults: base capacity > 0, so a fresh contributor's submissions are eligible.

@@ -54,8 +54,8 @@ class AnchorLoop {
   AnchorLoop(const AnchorLoop&) = delete;
   AnchorLoop& operator=(const AnchorLoop&) = delete;
 
-  /// Wakes and joins the thread. A pass in progress stops at its next step (one RPC, bounded by
-  /// rpc_timeout, may finish first). Idempotent.
+  /// Wakes and joins the thread. A pass in progress stops before its next step; the step in progress
+  /// (a few RPCs, each bounded by rpc_timeout) finishes first. Idempotent.
   void stop();
 
  private:
