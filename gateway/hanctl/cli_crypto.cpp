@@ -43,6 +43,10 @@ void keygen(const std::string& out, std::uint64_t n, const std::string& password
   params.n = n;
   if (auto st = han::eip712::check_scrypt_params(params); !st) throw ExitError{2, "--scrypt-n: " + st.error().detail};
   if (std::filesystem::exists(out)) throw ExitError{2, out + " exists already; refusing to overwrite a key"};
+  constexpr std::uint64_t kWeakBelow = 1u << 17;  // ethers' default N: below it a guessed password is cheap
+  if (n < kWeakBelow)
+    std::cerr << "keygen: scrypt N = " << n << " is below " << kWeakBelow
+              << ": fast to open and to guess a password for; for tests, not for a key that holds value\n";
   SecretString pw =
       password_file.empty() ? prompt_password("New keystore password: ", true) : read_password_file(password_file);
   han::PrivateKey key = han::PrivateKey::generate();
@@ -160,8 +164,8 @@ void add_verify(CLI::App& app) {
   auto expect = std::make_shared<std::string>();
   auto batch = std::make_shared<bool>(false);
   cmd->add_option("FILE", *file,
-                  "Typed-data JSON (or - for stdin), or an attestation {\"typedData\",\"signature\"} as the gateway "
-                  "returns it");
+                  "Typed-data JSON (or - for stdin), or an attestation or checkpoint as the gateway returns it "
+                  "({\"typedData\",\"signatures\"} or {\"typedData\",\"signature\"})");
   cmd->add_option("--signature", *sig, "65-byte 0x-hex signature r||s||v");
   cmd->add_option("--expect-signer", *expect, "Also require this signer address");
   cmd->add_flag("--batch", *batch,

@@ -218,7 +218,7 @@ void register_log_commands(CLI::App& app) {
   verify_cmd->add_option("--root1", opts->root1, "Trusted old root for a consistency proof");
   verify_cmd->add_option("--root2", opts->root2, "Trusted new root for a consistency proof");
   verify_cmd->add_option("--checkpoint", opts->checkpoints,
-                         "Signed LogCheckpoint {typedData, signature} giving a trusted root (repeatable)");
+                         "Signed LogCheckpoint as the gateway serves it ({typedData, signatures} or {typedData, signature}), giving a trusted root (repeatable)");
   verify_cmd->add_option("--signer", opts->signer, "Oracle address whose checkpoint signatures you trust");
   verify_cmd->add_option("--oracles", opts->oracles,
                          "Oracle set (comma-separated): each checkpoint needs --quorum distinct signers of it");

@@ -133,6 +133,7 @@ TEST_F(CliCrypto, KeygenSignVerifyRoundTrip) {
   std::string address = gen.out.substr(0, 42);
   EXPECT_EQ(mode_of(file("k.json")), 0600u);
   EXPECT_EQ(json::parse(slurp(file("k.json")))["crypto"]["kdfparams"]["n"], 1024);
+  EXPECT_NE(gen.err.find("scrypt N = 1024 is below 131072"), std::string::npos) << gen.err;  // a weak KDF is said
   EXPECT_NE(hanctl("keygen --out " + path("k.json") + " --scrypt-n 1024 --password-file " + path("pw")).code, 0)
       << "must refuse to overwrite a key";
   EXPECT_NE(hanctl("keygen --out " + path("k2.json") + " --scrypt-n 1000 --password-file " + path("pw")).code, 0);
