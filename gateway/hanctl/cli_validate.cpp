@@ -60,12 +60,14 @@ void run_validate(const ValidateOptions& o) {
   hv::GateOptions go;
   go.assist_budget = o.assist;
   go.keep_series = !o.report.empty();
-  go.progress = [](double simulated_s, double duration_s) {  // stderr: stdout stays the verdict alone
+  bool line_open = false;  // ended once the run returns, also after a fall (simulated < duration)
+  go.progress = [&line_open](double simulated_s, double duration_s) {  // stderr: stdout keeps the verdict
     std::fprintf(stderr, "\rvalidate: simulated %.0f/%.0f s", simulated_s, duration_s);
-    if (simulated_s >= duration_s) std::fputc('\n', stderr);
     std::fflush(stderr);
+    line_open = true;
   };
   auto r = gate.run(motion, go);
+  if (line_open) std::fputc('\n', stderr);
   if (!r) throw ExitError{1, "gate could not run: " + describe(r.error())};
   if (!o.report.empty()) {
     take(hv::write_report(*r, robot->profile.joints, o.report), 1);

@@ -181,20 +181,27 @@ Result<Assessed> admit(const Pipeline::Impl& p, const json& body) {
   return a;
 }
 
-// Step 4: novelty against this node's corpus.
-// The embedding stays held while the attempt runs (the Hold returned), so that a concurrent near-copy
-// with another episodeHash is measured against it.
-Result<NoveltyIndex::Hold> novelty(Pipeline::Impl& p, Assessed& a) {
+// Step 4: novelty against this node's corpus. After the gate passed (`hold`), the embedding stays held
+// while the attempt runs (the Hold returned), so that a concurrent near-copy with another episodeHash is
+// measured against it; an episode the gate rejects is measured only, never held.
+Result<NoveltyIndex::Hold> novelty(Pipeline::Impl& p, Assessed& a, bool hold) {
   if (a.request.embedding.empty()) return NoveltyIndex::Hold();
-  auto m = p.novelty.measure_and_hold(a.request.task, a.request.embedding);
-  if (!m) return m.error();
-  a.novelty = novelty_from_distance(m->d_min, p.deps.config.quality.novelty_alpha);
-  return std::move(m->hold);
+  NoveltyIndex::Measured m;
+  if (hold) {
+    auto held = p.novelty.measure_and_hold(a.request.task, a.request.embedding);
+    if (!held) return held.error();
+    m = std::move(*held);
+  } else {
+    auto d = p.novelty.nearest_distance(a.request.task, a.request.embedding);
+    if (!d) return d.error();
+    m.d_min = *d;
+  }
+  a.novelty = novelty_from_distance(m.d_min, p.deps.config.quality.novelty_alpha);
+  return std::move(m.hold);
 }
 
-// Steps 5 and 6 (the novelty already set).
-Status gate_and_quality(const Pipeline::Impl& p, Assessed& a) {
-  const QualityConfig& q = p.deps.config.quality;
+// Step 5: the gate's numbers and band.
+Status run_gate(const Pipeline::Impl& p, Assessed& a) {
   validator::GateOptions options;
   options.keep_series = false;
   auto gate = p.deps.gate->run(a.request.motion, options);
@@ -205,7 +212,19 @@ Status gate_and_quality(const Pipeline::Impl& p, Assessed& a) {
                                                 g.residual_g_mean, g.assist_g_mean);
   a.metrics = metrics_of(g);
   a.flags = compare_physics(a.request.physics, a.physics);
+  return ok_status();
+}
+
+// Step 6 (the novelty set): Q.
+void score(const Pipeline::Impl& p, Assessed& a) {
+  const QualityConfig& q = p.deps.config.quality;
   a.quality = quality(base_quality(a.request.scores, q), a.novelty, a.request.diversity, q);
+}
+
+// Steps 5 and 6 (the novelty already set).
+Status gate_and_quality(const Pipeline::Impl& p, Assessed& a) {
+  if (auto s = run_gate(p, a); !s) return s;
+  score(p, a);
   return ok_status();
 }
 
@@ -250,7 +269,13 @@ Result<std::vector<Signature>> sign_attestation(const Pipeline::Impl& p, const A
   const json binding = {{"typedData", eip712::to_typed_data((*bound)->binding, p.domain())},
                         {"signature", (*bound)->signature.hex()}};
   const auto& c = *p.quorum.cosigners;
-  return c.complete(c.attestation(body, binding, eip712::to_typed_data(att, p.domain()), digest, a.novelty),
+  // A co-signer of the previous version refuses a motionCsv without fps (it had no default): the rate this
+  // leader read the motion at goes with it, so that a rolling upgrade keeps its quorum.
+  const bool implicit_fps = body.contains("motionCsv") && !body.contains("fps");
+  json with_fps;
+  if (implicit_fps) (with_fps = body)["fps"] = a.request.motion.fps;
+  return c.complete(c.attestation(implicit_fps ? with_fps : body, binding, eip712::to_typed_data(att, p.domain()),
+                                  digest, a.novelty),
                     *p.deps.signer, digest);
 }
 
@@ -399,10 +424,12 @@ Answer Pipeline::submit_episode(const nlohmann::json& request) const {
   auto known = impl_->deps.registry->find_attestation(a.episode_hash);
   if (!known) return answer_error(known.error());
   if (*known) return answer_stored(*impl_, **known, 200);
-  auto held = novelty(*impl_, a);  // released when this attempt ends, after `attest` added it if accepted
+  if (auto s = run_gate(*impl_, a); !s) return answer_error(s.error());
+  const bool rejected = a.gate.band == validator::Band::reject;
+  auto held = novelty(*impl_, a, !rejected);  // released when this attempt ends, after `attest` added it
   if (!held) return answer_error(held.error());
-  if (auto s = gate_and_quality(*impl_, a); !s) return answer_error(s.error());
-  if (a.gate.band == validator::Band::reject) return reject(*impl_, a);
+  score(*impl_, a);
+  if (rejected) return reject(*impl_, a);
   auto out = attest(*impl_, a, request);
   if (!out && out.error().code == "signing_conflict") {
     // Another attempt (this instance's or another's on the same database) was recorded first.

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <mutex>
 #include <thread>
 
 #include "cosign_client.h"
@@ -397,6 +398,27 @@ TEST_F(CosignPaging, MalformedRefusalIsARefusalNotACrash) {
       EXPECT_EQ(client->complete(c, *leader->signer, digest).error().code, "quorum_not_met");
     }
   }
+}
+
+// A CSV episode without fps (read at 30, SPEC §4.1) goes to the co-signers with the rate it was read at: a
+// co-signer of the previous version refused a motionCsv without fps, so a rolling upgrade lost its quorum.
+TEST_F(CosignPaging, EpisodeWithoutFpsIsForwardedWithTheRateItWasReadAt) {
+  std::mutex mu;
+  json seen;
+  FakeCosigner fake([&](const std::string& target, const json& body) {
+    std::lock_guard l(mu);
+    if (target == "/v1/cosign/attestation") seen = body;
+    return FakeCosigner::Reply{503, R"({"error":"busy","detail":"d"})"};
+  });
+  lead(fake.port());
+  json req = leader->request(walk_csv(61));
+  req.erase("fps");
+  const Answer a = leader->pipeline->submit_episode(req);
+  EXPECT_EQ(a.status, 503) << a.body.dump().substr(0, 300);
+  std::lock_guard l(mu);
+  ASSERT_TRUE(seen.contains("episode")) << seen.dump().substr(0, 200);
+  EXPECT_EQ(seen["episode"].value("fps", 0.0), 30.0);
+  EXPECT_EQ(seen["episode"]["motionCsv"], req["motionCsv"]);
 }
 
 // A co-signer's answer nested 200 000 deep (400 KB) overflowed the leader's stack when it printed the

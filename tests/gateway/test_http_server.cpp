@@ -15,6 +15,7 @@
 
 #include "han/eip712/hash.h"
 #include "han/eip712/oracle_types.h"
+#include "session.h"  // AddressCounts
 #include "core.h"  // gateway/src/http: Dispatcher::dispatch without a socket, as the fuzz target drives it
 #include "han/gateway/http/server.h"
 #include "http_client.h"
@@ -240,6 +241,23 @@ TEST_F(HttpServerTest, BodyTooLargeAnswerReachesAClientStillSending) {
   EXPECT_EQ(ec, boost::asio::error::eof) << ec.message();
   EXPECT_EQ(got.rfind("HTTP/1.1 413 ", 0), 0u) << got;
   EXPECT_NE(got.find("body_too_large"), std::string::npos) << got;
+}
+
+// The per-address connection cap counts a client: an IPv6 /64 (one host holds a whole /64: 256 source
+// addresses took every slot) and an IPv4 address however it arrives (IPv4-mapped on a dual-stack socket).
+TEST(AddressCounts, AnIpv6Slash64AndAMappedIpv4AddressAreOneClient) {
+  namespace ip = boost::asio::ip;
+  AddressCounts counts;
+  ASSERT_TRUE(counts.try_add(ip::make_address("2001:db8:1:2::1"), 2));
+  ASSERT_TRUE(counts.try_add(ip::make_address("2001:db8:1:2:ffff::9"), 2));
+  EXPECT_FALSE(counts.try_add(ip::make_address("2001:db8:1:2:abcd:1:2:3"), 2)) << "the same /64";
+  EXPECT_TRUE(counts.try_add(ip::make_address("2001:db8:1:3::1"), 2)) << "the next /64 is another client";
+  ASSERT_TRUE(counts.try_add(ip::make_address("192.0.2.7"), 1));
+  EXPECT_FALSE(counts.try_add(ip::make_address("::ffff:192.0.2.7"), 1)) << "mapped: the same IPv4 client";
+  counts.remove(ip::make_address("::ffff:192.0.2.7"));
+  EXPECT_TRUE(counts.try_add(ip::make_address("192.0.2.7"), 1)) << "released under either form";
+  counts.remove(ip::make_address("2001:db8:1:2::5"));
+  EXPECT_TRUE(counts.try_add(ip::make_address("2001:db8:1:2::6"), 2));
 }
 
 TEST_F(HttpServerTest, KeyIsCheckedBeforeTheBodyIsRead) {

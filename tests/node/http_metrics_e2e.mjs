@@ -128,7 +128,15 @@ try {
         `han_validator_seconds_sum ${vSum} is within the pooled requests' latency`);
 
   // Gauges read at scrape time; nothing refused.
-  check(value("han_validation_queue_depth") === 0 && value("han_validation_running") === 0, "no validation job left");
+  // A worker counts itself done just after it hands over the answer, so the client can scrape first: the
+  // gauges are read until they settle (at most 2 s).
+  let idle = false;
+  for (let i = 0; i < 40 && !idle; i++) {
+    const g = parseMetrics((await call(base, "GET", "/metrics")).text).samples;
+    idle = g.han_validation_queue_depth?.[0]?.value === 0 && g.han_validation_running?.[0]?.value === 0;
+    if (!idle) await new Promise((r) => setTimeout(r, 50));
+  }
+  check(idle, "no validation job left");
   check(value("han_log_size") === 1, `one leaf in the log (got ${value("han_log_size")})`);
   check(value("han_oracle_signatures_made") === 1, `one signature made (got ${value("han_oracle_signatures_made")})`);
   check((samples.han_overload_refusals_total ?? []).length === 0, "no overload refusal counted");

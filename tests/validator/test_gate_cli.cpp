@@ -12,6 +12,7 @@
 
 #include "cli_run.h"
 #include "han/validator/motion_io.h"
+#include "han/validator/zoo.h"
 #include "test_gate_util.h"
 
 namespace han::validator {
@@ -67,6 +68,15 @@ TEST_F(ValidateCli, ProgressGoesToStderrOncePerSimulatedSecond) {
                            "\rvalidate: simulated 3/3 s\n"}) {
     EXPECT_NE(r.err.find(line), std::string::npos) << line << " not in " << r.err;
   }
+  // A run that falls ends its line too (before, only a run that reached the end did).
+  const fs::path fall = dir_ / "walk.csv";
+  std::ofstream(fall) << write_motion_csv(make_time_warp(testing::feasible("walk_0.5", 10.0), 5.0));  // falls
+  const CliRun pure = run(fall.string() + " --json --assist 0");
+  ASSERT_EQ(pure.code, 0) << pure.err;
+  ASSERT_FALSE(nlohmann::json::parse(pure.out).at("survived").get<bool>()) << pure.out;
+  ASSERT_FALSE(pure.err.empty());
+  EXPECT_EQ(pure.err.back(), '\n') << pure.err;
+  EXPECT_EQ(std::count(pure.err.begin(), pure.err.end(), '\n'), 1) << pure.err;
 }
 
 TEST_F(ValidateCli, ReportWritesSeriesCsvAndSvg) {

@@ -77,7 +77,7 @@ void check_entries(const AuditInput& in, const OracleSet& set, AuditReport& r) {
       if (digest != e.digest)
         r.findings.push_back({"entry_altered", where, "its fields hash to " + digest.hex() + ", the leaf holds " + e.digest.hex()});
       check_signers(set, digest, e.signatures, where, r.findings);
-    } else {  // a leaf with no fields cannot be recomputed: injected, or its attestation removed
+    } else if (!e.unreadable) {  // a leaf with no fields cannot be recomputed: injected, or its attestation removed
       r.findings.push_back({"attestation_missing", "entry " + std::to_string(i),
                             "no stored attestation for the leaf " + e.digest.hex()});
     }

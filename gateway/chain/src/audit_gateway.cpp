@@ -75,6 +75,7 @@ void read_entry(const json& e, std::uint64_t index, AuditInput& in) {
     if (!att) in.findings.push_back({"integrity", where, "served attestation: " + att.error().code + " at " + att.error().field});
     if (!sigs) in.findings.push_back({"integrity", where, sigs.error().detail});
     if (att) entry.attestation = *att;
+    entry.unreadable = !att;
     if (sigs) entry.signatures = *sigs;
   }
   in.entries.push_back(std::move(entry));

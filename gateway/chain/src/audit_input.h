@@ -16,6 +16,7 @@ namespace han::chain {
 struct AuditedEntry {
   Bytes32 digest;                                        ///< the leaf data as the log holds it
   std::optional<eip712::MotionAttestation> attestation;  ///< the stored fields it stands for (none: missing)
+  bool unreadable = false;  ///< one was served but did not read (an `integrity` finding already says so)
   std::vector<Signature> signatures;
 };
 

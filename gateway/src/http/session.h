@@ -3,6 +3,7 @@
 // and the request routed, authorized and rate-limited (404/405/401/403/429) before the body is read.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <map>
 #include <memory>
@@ -22,15 +23,27 @@ class AddressCounts {
  public:
   bool try_add(const boost::asio::ip::address& a, unsigned limit) {
     std::lock_guard l(mu_);
-    unsigned& n = counts_[a];
+    unsigned& n = counts_[client_of(a)];
     if (n >= limit) return false;
     ++n;
     return true;
   }
   void remove(const boost::asio::ip::address& a) {
     std::lock_guard l(mu_);
-    const auto it = counts_.find(a);
+    const auto it = counts_.find(client_of(a));
     if (it != counts_.end() && --it->second == 0) counts_.erase(it);
+  }
+
+  /// The client an address counts for: an IPv4 address as itself (also when it arrives IPv4-mapped on a
+  /// dual-stack socket), an IPv6 address by its /64 — one host or home line holds a whole /64, so a cap
+  /// per single IPv6 address would cap nobody.
+  static boost::asio::ip::address client_of(const boost::asio::ip::address& a) {
+    if (!a.is_v6()) return a;
+    const auto v6 = a.to_v6();
+    if (v6.is_v4_mapped()) return boost::asio::ip::make_address_v4(boost::asio::ip::v4_mapped, v6);
+    auto bytes = v6.to_bytes();
+    std::fill(bytes.begin() + 8, bytes.end(), 0);
+    return boost::asio::ip::address_v6(bytes);
   }
 
  private:
