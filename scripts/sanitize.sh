@@ -6,7 +6,8 @@
 #     tracker, zoo and real-motion tests included), the gateway pipeline tests (accept paths included), the
 #     nine fuzz-corpus replays, hanctl with its CLI tests (crypto, zoo, hostile JSON, log/db on both backends,
 #     hash-motion, validate, eval), the HTTP server tests, and the node tests (they drive build-asan's
-#     hanctl), the chain and quorum tests (a real local EVM node), then every test of theirs, every label;
+#     hanctl; node_openapi_routes reads http_route_table), the chain, anchoring and quorum tests (a real
+#     local EVM node), the HTTP client's tests, then every test of theirs, every label;
 #     not node_multi_instance_pg_e2e (below).
 #     The same build gives the nine libFuzzer binaries, and each then fuzzes for FUZZ_SECONDS (default 10)
 #     from its kept corpus, two at a time (so a fuzz target that stops building, or a finding within seconds,
@@ -42,7 +43,8 @@ if [[ " $stages " == *" asan "* ]]; then
     fuzz_corpus_typed_data fuzz_corpus_keystore fuzz_corpus_abi fuzz_corpus_rlp fuzz_corpus_merkle_proof
     hanctl hanctl_crypto_tests hanctl_zoo_tests hanctl_hostile_json_tests registry_cli_tests
     validator_motion_cli_tests test_gate_cli test_eval http_server_tests gateway_pipeline_accept_tests
-    fuzz_corpus_http fuzz_corpus_episode chain_e2e_tests quorum_e2e_tests quorum_unit_tests"
+    fuzz_corpus_http fuzz_corpus_episode chain_e2e_tests quorum_e2e_tests quorum_unit_tests anchor_e2e_tests
+    http_client_tests hanctl_operator_tests http_route_table"
   fuzz_targets=$(cd tests/fuzz/corpus && echo */ | tr -d /)
   fuzz_binaries=$(for t in $fuzz_targets; do echo "fuzz_$t"; done)
   # HAN_FUZZ=ON: ASan + UBSan and -fsanitize=fuzzer-no-link everywhere (clang); the test programs run with
