@@ -1,6 +1,7 @@
 // SPEC §2 steps 1–11 for one episode: parse, hash, provenance, duplicate and novelty, gate, quality, band,
 // then reserve → sign → accept (capacity, attestation, log, eligibility) and answer.
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <set>
 #include <type_traits>
@@ -88,18 +89,26 @@ json reserved_metrics_json(const registry::GateMetrics& m) {
           {"assistFraction", metric_json(m.assist_fraction)}};
 }
 
+// The numbers `fields` name, read from the object `j` by `read` (nullopt: a value that does not read).
+// False when one is absent or does not read.
+template <typename Read>
+bool read_numbers(const json& j, std::initializer_list<std::pair<const char*, double*>> fields, Read read) {
+  for (const auto& [key, field] : fields) {
+    const std::optional<double> value = j.contains(key) ? read(j[key]) : std::nullopt;
+    if (!value) return false;
+    *field = *value;
+  }
+  return true;
+}
+
 std::optional<registry::GateMetrics> reserved_metrics_of(const json& j) {
   if (!j.is_object() || !j.contains("survived") || !j["survived"].is_boolean()) return std::nullopt;
   registry::GateMetrics m;
   m.survived = j["survived"].get<bool>();
-  for (auto [key, field] : {std::pair{"trackedS", &m.tracked_s}, std::pair{"mpjpeMm", &m.mpjpe_mm},
-                            std::pair{"footSkateCmS", &m.foot_skate_cm_s},
-                            std::pair{"residualFraction", &m.residual_fraction},
-                            std::pair{"assistFraction", &m.assist_fraction}}) {
-    const auto value = j.contains(key) ? metric_of(j[key]) : std::nullopt;
-    if (!value) return std::nullopt;
-    *field = *value;
-  }
+  if (!read_numbers(j, {{"trackedS", &m.tracked_s}, {"mpjpeMm", &m.mpjpe_mm}, {"footSkateCmS", &m.foot_skate_cm_s},
+                        {"residualFraction", &m.residual_fraction}, {"assistFraction", &m.assist_fraction}},
+                    metric_of))
+    return std::nullopt;
   return m;
 }
 
@@ -116,12 +125,14 @@ json reserved_weight_json(const registry::WeightFactors& w) {
 std::optional<registry::WeightFactors> reserved_weight_of(const json& j) {
   if (!j.is_object()) return std::nullopt;
   registry::WeightFactors w;
-  for (auto [key, field] : {std::pair{"taskWeight", &w.task_weight},
-                            std::pair{"diversityMultiplier", &w.diversity_multiplier},
-                            std::pair{"bandMultiplier", &w.band_multiplier}}) {
-    if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>())) return std::nullopt;
-    *field = j[key].get<double>();
-  }
+  const auto finite = [](const json& v) -> std::optional<double> {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) return std::nullopt;
+    return v.get<double>();
+  };
+  if (!read_numbers(j, {{"taskWeight", &w.task_weight}, {"diversityMultiplier", &w.diversity_multiplier},
+                        {"bandMultiplier", &w.band_multiplier}},
+                    finite))
+    return std::nullopt;
   return w;
 }
 

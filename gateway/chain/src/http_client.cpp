@@ -61,15 +61,22 @@ struct Lookup {
   std::optional<Result<detail::Endpoints>> answer;
 };
 
-// A numeric host needs no lookup: getaddrinfo with AI_NUMERICHOST answers at once, or refuses a name.
-std::optional<detail::Endpoints> numeric_endpoints(const HttpUrl& server) {
+// getaddrinfo through Asio's blocking resolver, with `flags`.
+Result<detail::Endpoints> addresses_of(const std::string& host, const std::string& port,
+                                       tcp::resolver::flags flags) {
   boost::asio::io_context io;
   tcp::resolver resolver(io);
   beast::error_code ec;
-  const auto found =
-      resolver.resolve(server.host, server.port, tcp::resolver::numeric_host | tcp::resolver::numeric_service, ec);
-  if (ec) return std::nullopt;
+  const auto found = resolver.resolve(host, port, flags, ec);
+  if (ec) return make_error("http_unreachable", "http://" + host + ":" + port + ": " + ec.message(), "url");
   return detail::Endpoints(found.begin(), found.end());
+}
+
+// A numeric host needs no lookup: getaddrinfo with AI_NUMERICHOST answers at once, or refuses a name.
+std::optional<detail::Endpoints> numeric_endpoints(const HttpUrl& server) {
+  auto found = addresses_of(server.host, server.port, tcp::resolver::numeric_host | tcp::resolver::numeric_service);
+  if (!found) return std::nullopt;
+  return std::move(*found);
 }
 
 // Lookups past their deadline still hold a thread each; while DNS is down, new ones are refused beyond this.
@@ -111,12 +118,7 @@ Result<detail::Endpoints> resolve_until(const HttpUrl& server, const detail::Res
 namespace detail {
 
 Result<Endpoints> resolve_by_name(const std::string& host, const std::string& port) {
-  boost::asio::io_context io;
-  tcp::resolver resolver(io);
-  beast::error_code ec;
-  const auto found = resolver.resolve(host, port, ec);
-  if (ec) return make_error("http_unreachable", "http://" + host + ":" + port + ": " + ec.message(), "url");
-  return Endpoints(found.begin(), found.end());
+  return addresses_of(host, port, tcp::resolver::flags());
 }
 
 // Beast's stream timeouts apply to asynchronous operations only (a blocking connect, write or read waits
